@@ -1,0 +1,1 @@
+//! The TOML job that drives `wovenfold build` (filled in below).

@@ -1,0 +1,1 @@
+//! Atomic, deterministic output (filled in below).
