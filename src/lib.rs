@@ -33,10 +33,12 @@
 pub mod curve;
 pub mod job;
 pub mod mesh;
+pub mod net;
 pub mod output;
 pub mod params;
 pub mod tile;
 pub mod tolerance;
+pub mod unfold;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

@@ -1,0 +1,380 @@
+//! The unfolder: from a mesh to an overlap-free [`Net`], by a spanning-forest search over the
+//! dual graph.
+//!
+//! - [`dual`]: the face-adjacency graph (petgraph).
+//! - [`overlap`]: the overlap test and its broad phase.
+//! - [`greedy`]: the general search for any mesh (island merging in weighted order, restarts).
+//! - [`tile_net`]: the constructive strategy for congruent woven tiles.
+//! - [`tabs`]: glue tabs on cut edges.
+//! - [`Prepared`]: per-face data every strategy shares; [`Prepared::net`] turns a fold set into
+//!   a net.
+
+pub mod dual;
+pub mod geom2;
+pub mod greedy;
+pub mod overlap;
+pub mod tabs;
+pub mod tile_net;
+
+use crate::mesh::{Mesh, Topology, metrics};
+use crate::net::{Cut, Fold, FoldKind, Net, NetFace, Piece};
+use dual::DualGraph;
+use geom2::{Rigid, flatten};
+use glam::DVec2;
+use std::collections::VecDeque;
+
+/// Default glue-tab width in mm.
+pub const DEFAULT_TAB_MM: f64 = 5.0;
+/// Default number of restarts of the general search.
+pub const DEFAULT_RESTARTS: usize = 16;
+/// Default seed.
+pub const DEFAULT_SEED: u64 = 1;
+
+/// Settings of the unfolder.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnfoldOptions {
+    /// Seed of the randomised search (same seed, same net).
+    pub seed: u64,
+    /// Number of randomised restarts of the general search (the budget).
+    pub restarts: usize,
+    /// Glue-tab width in mm (0 = no tabs).
+    pub tab_mm: f64,
+}
+
+impl Default for UnfoldOptions {
+    fn default() -> Self {
+        Self {
+            seed: DEFAULT_SEED,
+            restarts: DEFAULT_RESTARTS,
+            tab_mm: DEFAULT_TAB_MM,
+        }
+    }
+}
+
+/// Why a mesh cannot be unfolded.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UnfoldError {
+    /// The mesh has no faces.
+    #[error("the mesh has no faces")]
+    Empty,
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {vertex} has a non-finite coordinate")]
+    NonFinite { vertex: usize },
+    /// A face is degenerate (zero area or fewer than 3 distinct vertices).
+    #[error("face {face} is degenerate (area {area:e}); remove it or repair the mesh")]
+    DegenerateFace { face: usize, area: f64 },
+    /// A face index is out of range.
+    #[error("face {face} refers to vertex {index}, but the mesh has {vertices} vertices")]
+    BadIndex {
+        face: usize,
+        index: usize,
+        vertices: usize,
+    },
+}
+
+/// Per-face data shared by every strategy: the mesh, its topology, its dual graph, every face
+/// flattened to a congruent local polygon and triangulated.
+#[derive(Debug, Clone)]
+pub struct Prepared<'m> {
+    /// The mesh (planar faces).
+    pub mesh: &'m Mesh,
+    /// Its edge adjacency.
+    pub topo: Topology,
+    /// Its dual graph.
+    pub dual: DualGraph,
+    /// Each face as a congruent polygon in its own frame (counter-clockwise).
+    pub local: Vec<Vec<DVec2>>,
+    /// Each face's triangulation (indices into its loop).
+    pub tris: Vec<Vec<[usize; 3]>>,
+    /// Required number of cut edges at each vertex: ceil(angle sum / 2 pi) for interior
+    /// vertices with angle sum above 2 pi, else 1 (0 on an open boundary).
+    pub required_cuts: Vec<usize>,
+    /// A typical edge length (median), for grid sizes.
+    pub typical_edge: f64,
+}
+
+impl<'m> Prepared<'m> {
+    /// Validates the mesh and prepares it.
+    pub fn new(mesh: &'m Mesh) -> Result<Self, UnfoldError> {
+        if mesh.faces.is_empty() {
+            return Err(UnfoldError::Empty);
+        }
+        if let Some(v) = mesh.positions.iter().position(|p| !p.is_finite()) {
+            return Err(UnfoldError::NonFinite { vertex: v });
+        }
+        for (f, loop_) in mesh.faces.iter().enumerate() {
+            if let Some(&i) = loop_.iter().find(|&&i| i >= mesh.positions.len()) {
+                return Err(UnfoldError::BadIndex {
+                    face: f,
+                    index: i,
+                    vertices: mesh.positions.len(),
+                });
+            }
+            let pts = mesh.face_points(f);
+            let area = metrics::polygon_area(&pts);
+            let d = metrics::loop_diameter(&pts);
+            if loop_.len() < 3 || area <= crate::tolerance::DEGENERATE_AREA_REL * d * d {
+                return Err(UnfoldError::DegenerateFace { face: f, area });
+            }
+        }
+        let topo = Topology::new(mesh);
+        let dual = DualGraph::new(mesh, &topo);
+        let local: Vec<Vec<DVec2>> = (0..mesh.faces.len())
+            .map(|f| flatten(&mesh.face_points(f)))
+            .collect();
+        let tris = (0..mesh.faces.len())
+            .map(|f| crate::mesh::stl::triangulate_face(&mesh.face_points(f)))
+            .collect();
+        let sums = mesh.angle_sums();
+        let mut boundary = vec![false; mesh.positions.len()];
+        for e in &topo.edges {
+            if !e.is_manifold_consistent() {
+                boundary[e.v[0]] = true;
+                boundary[e.v[1]] = true;
+            }
+        }
+        let required_cuts = (0..mesh.positions.len())
+            .map(|v| {
+                if boundary[v] {
+                    0
+                } else {
+                    ((sums[v] / std::f64::consts::TAU) - 1e-9).ceil().max(1.0) as usize
+                }
+            })
+            .collect();
+        let mut lens: Vec<f64> = topo
+            .edges
+            .iter()
+            .map(|e| mesh.positions[e.v[0]].distance(mesh.positions[e.v[1]]))
+            .collect();
+        lens.sort_by(f64::total_cmp);
+        let typical_edge = lens.get(lens.len() / 2).copied().unwrap_or(1.0);
+        Ok(Self {
+            mesh,
+            topo,
+            dual,
+            local,
+            tris,
+            required_cuts,
+            typical_edge,
+        })
+    }
+
+    /// Corner of face `f` at which vertex `v` sits.
+    pub fn corner_of(&self, f: usize, v: usize) -> usize {
+        self.mesh.faces[f]
+            .iter()
+            .position(|&x| x == v)
+            .expect("vertex belongs to face")
+    }
+
+    /// Places every face given a set of fold edges (mesh edge ids) that forms a forest in the
+    /// dual graph. Returns, per piece, its faces with their polygons, pieces in order of their
+    /// smallest face index and faces in breadth-first order from it.
+    pub fn place(&self, fold: &[bool]) -> Vec<Vec<(usize, Vec<DVec2>)>> {
+        let nf = self.mesh.faces.len();
+        let mut placed: Vec<Option<Vec<DVec2>>> = vec![None; nf];
+        let mut pieces = Vec::new();
+        for root in 0..nf {
+            if placed[root].is_some() {
+                continue;
+            }
+            let mut piece = Vec::new();
+            placed[root] = Some(self.local[root].clone());
+            let mut queue = VecDeque::from([root]);
+            while let Some(f) = queue.pop_front() {
+                let poly_f = placed[f].clone().expect("placed before queued");
+                piece.push((f, poly_f.clone()));
+                for (c, &e) in self.topo.face_edges[f].iter().enumerate() {
+                    if !fold[e] {
+                        continue;
+                    }
+                    let Some(g) = self.topo.opposite(e, f) else {
+                        continue;
+                    };
+                    if placed[g].is_some() {
+                        continue;
+                    }
+                    placed[g] = Some(self.attach(f, &poly_f, c, g));
+                    queue.push_back(g);
+                }
+            }
+            pieces.push(piece);
+        }
+        pieces
+    }
+
+    /// Face g's polygon placed against face f's placed polygon `poly_f` across f's loop edge
+    /// starting at corner `c`; the shared endpoints are copied exactly.
+    pub fn attach(&self, f: usize, poly_f: &[DVec2], c: usize, g: usize) -> Vec<DVec2> {
+        let nf = poly_f.len();
+        let (u, v) = (self.mesh.faces[f][c], self.mesh.faces[f][(c + 1) % nf]);
+        let (pu, pv) = (poly_f[c], poly_f[(c + 1) % nf]);
+        let (cu, cv) = (self.corner_of(g, u), self.corner_of(g, v));
+        let lg = &self.local[g];
+        let t = Rigid::mapping(lg[cu], lg[cv], pu, pv);
+        let mut out: Vec<DVec2> = lg.iter().map(|&p| t.apply(p)).collect();
+        out[cu] = pu;
+        out[cv] = pv;
+        out
+    }
+
+    /// Builds the net (without tabs) of a fold set: pieces, folds and both sides of every cut.
+    pub fn net(&self, fold: &[bool]) -> Net {
+        let mut net = Net::empty(self.mesh.faces.len());
+        let pieces = self.place(fold);
+        let mut poly_of: Vec<Option<(usize, Vec<DVec2>)>> = vec![None; self.mesh.faces.len()];
+        for (pid, piece) in pieces.iter().enumerate() {
+            for (f, poly) in piece {
+                poly_of[*f] = Some((pid, poly.clone()));
+            }
+        }
+        let mut labels: Vec<usize> = vec![0; self.topo.edges.len()];
+        let mut next_label = 1;
+        for (pid, piece) in pieces.into_iter().enumerate() {
+            for (f, poly) in &piece {
+                let n = poly.len();
+                for (c, &e) in self.topo.face_edges[*f].iter().enumerate() {
+                    let (a, b) = (poly[c], poly[(c + 1) % n]);
+                    if fold[e] {
+                        let g = self.topo.opposite(e, *f).expect("fold edges are manifold");
+                        if *f < g {
+                            let d = self.dual.edge(e).expect("fold edges are dual edges");
+                            net.folds.push(Fold {
+                                piece: pid,
+                                edge: e,
+                                a,
+                                b,
+                                faces: [*f, g],
+                                angle_deg: d.fold_angle.abs().to_degrees(),
+                                kind: if d.fold_angle >= 0.0 {
+                                    FoldKind::Mountain
+                                } else {
+                                    FoldKind::Valley
+                                },
+                            });
+                        }
+                    } else {
+                        if labels[e] == 0 {
+                            labels[e] = next_label;
+                            next_label += 1;
+                        }
+                        net.cuts.push(Cut {
+                            edge: e,
+                            piece: pid,
+                            face: *f,
+                            a,
+                            b,
+                            label: labels[e],
+                        });
+                    }
+                }
+            }
+            net.pieces.push(Piece {
+                id: pid,
+                faces: piece
+                    .into_iter()
+                    .map(|(face, polygon)| NetFace { face, polygon })
+                    .collect(),
+                tabs: Vec::new(),
+            });
+        }
+        net
+    }
+
+    /// Counts overlapping pairs of faces within each piece of a fold set's layout (the same
+    /// test the search uses).
+    pub fn count_overlaps(&self, net: &Net) -> usize {
+        let cell = 2.0 * self.typical_edge;
+        let mut total = 0;
+        for p in &net.pieces {
+            let mut grid = overlap::Grid::new(cell, overlap::OVERLAP_EPS_MM);
+            let mut pairs = std::collections::BTreeSet::new();
+            let shapes: Vec<(usize, Vec<overlap::Tri>)> =
+                p.faces
+                    .iter()
+                    .map(|nf| (nf.face, self.face_tris(nf.face, &nf.polygon)))
+                    .chain(
+                        p.tabs.iter().enumerate().map(|(i, t)| {
+                            (self.mesh.faces.len() + i, tabs::polygon_tris(&t.polygon))
+                        }),
+                    )
+                    .collect();
+            for (owner, tris) in &shapes {
+                for t in tris {
+                    for o in grid.all_overlaps(*t, |x| x == *owner) {
+                        pairs.insert((o.min(*owner), o.max(*owner)));
+                    }
+                }
+                for t in tris {
+                    grid.insert(*owner, *t);
+                }
+            }
+            total += pairs.len();
+        }
+        total
+    }
+
+    /// Triangles of face f given its placed polygon.
+    pub fn face_tris(&self, f: usize, poly: &[DVec2]) -> Vec<overlap::Tri> {
+        self.tris[f]
+            .iter()
+            .map(|t| [poly[t[0]], poly[t[1]], poly[t[2]]])
+            .collect()
+    }
+}
+
+/// A small deterministic PRNG (SplitMix64) for the randomised search: the same seed gives the
+/// same sequence on every platform.
+#[derive(Debug, Clone)]
+pub struct SplitMix(u64);
+
+impl SplitMix {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Splits every face that is not planar within `planarity_rel` (deviation relative to its
+/// diameter) into triangles. Returns the new mesh (planar faces keep their order and kind;
+/// the triangles of a split face take its place, in order) and the indices of the split input
+/// faces.
+pub fn planarize(mesh: &Mesh, planarity_rel: f64) -> (Mesh, Vec<usize>) {
+    let mut out = Mesh {
+        positions: mesh.positions.clone(),
+        faces: Vec::with_capacity(mesh.faces.len()),
+        kinds: Vec::with_capacity(mesh.faces.len()),
+    };
+    let mut split = Vec::new();
+    for (f, loop_) in mesh.faces.iter().enumerate() {
+        let pts = mesh.face_points(f);
+        let dev = metrics::planarity_deviation(&pts);
+        let diam = metrics::loop_diameter(&pts);
+        if loop_.len() > 3 && dev > planarity_rel * diam {
+            split.push(f);
+            for t in crate::mesh::stl::triangulate_face(&pts) {
+                out.faces.push(t.iter().map(|&c| loop_[c]).collect());
+                out.kinds.push(mesh.kinds[f]);
+            }
+        } else {
+            out.faces.push(loop_.clone());
+            out.kinds.push(mesh.kinds[f]);
+        }
+    }
+    (out, split)
+}
