@@ -36,6 +36,7 @@ pub mod mesh;
 pub mod net;
 pub mod output;
 pub mod params;
+pub mod sheets;
 pub mod tile;
 pub mod tolerance;
 pub mod unfold;
