@@ -1,1 +1,327 @@
-//! The TOML job that drives `wovenfold build` (filled in below).
+//! The TOML job that drives `wovenfold build`: tile parameters and one section per stage.
+//!
+//! Every section and key is optional and has a documented default; unknown keys are errors
+//! that name the key (serde `deny_unknown_fields`). The embedded default job is
+//! [`DEFAULT_JOB`] (`samples/default.toml`), printed by `wovenfold build --print-default`.
+//! Sections for weave layouts, assembly sheets and lofts will join as those stages land.
+
+use crate::params::{ParamError, Part, Scheme, Smoothing, TileParams};
+use crate::unfold::{DEFAULT_RESTARTS, DEFAULT_SEED, DEFAULT_TAB_MM, UnfoldOptions};
+use serde::Deserialize;
+
+/// The embedded default job.
+pub const DEFAULT_JOB: &str = include_str!("../samples/default.toml");
+
+/// A parsed job.
+#[derive(Debug, Clone, PartialEq, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Job {
+    /// The tile.
+    #[serde(default)]
+    pub tile: TileSection,
+    /// Which meshes to write.
+    #[serde(default)]
+    pub output: OutputSection,
+    /// The net (unfolding).
+    #[serde(default)]
+    pub net: NetSection,
+    /// Cut and print sheets.
+    #[serde(default)]
+    pub sheets: SheetsSection,
+}
+
+/// `[tile]`: the congruent woven tile.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TileSection {
+    /// Height parameter, 0 < a <= 1.
+    #[serde(default = "d_a")]
+    pub a: f64,
+    /// Width parameter, 0 <= b <= 1.
+    #[serde(default = "d_b")]
+    pub b: f64,
+    /// Smoothing rounds, 0..=6.
+    #[serde(default)]
+    pub smooth: u32,
+    /// Smoothing scheme: corner, vertex or limit.
+    #[serde(default = "d_scheme")]
+    pub scheme: String,
+    /// Cell edge in mm.
+    #[serde(default = "d_size")]
+    pub size_mm: f64,
+}
+
+fn d_a() -> f64 {
+    crate::params::DEFAULT_A
+}
+fn d_b() -> f64 {
+    crate::params::DEFAULT_B
+}
+fn d_scheme() -> String {
+    "limit".into()
+}
+fn d_size() -> f64 {
+    crate::params::DEFAULT_SIZE_MM
+}
+
+impl Default for TileSection {
+    fn default() -> Self {
+        Self {
+            a: d_a(),
+            b: d_b(),
+            smooth: 0,
+            scheme: d_scheme(),
+            size_mm: d_size(),
+        }
+    }
+}
+
+/// `[output]`: meshes written by the build.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSection {
+    /// Parts to write: warp, weft, cell.
+    #[serde(default = "d_parts")]
+    pub parts: Vec<String>,
+    /// Mesh formats: obj, stl.
+    #[serde(default = "d_formats")]
+    pub formats: Vec<String>,
+}
+
+fn d_parts() -> Vec<String> {
+    vec!["warp".into(), "weft".into(), "cell".into()]
+}
+fn d_formats() -> Vec<String> {
+    vec!["obj".into(), "stl".into()]
+}
+
+impl Default for OutputSection {
+    fn default() -> Self {
+        Self {
+            parts: d_parts(),
+            formats: d_formats(),
+        }
+    }
+}
+
+/// `[net]`: the unfolding of the tile.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetSection {
+    /// Write the net at all.
+    #[serde(default = "d_true")]
+    pub enabled: bool,
+    /// Glue-tab width in mm (0 = none).
+    #[serde(default = "d_tab")]
+    pub tabs_mm: f64,
+    /// Seed of the general search.
+    #[serde(default = "d_seed")]
+    pub seed: u64,
+    /// Restarts of the general search.
+    #[serde(default = "d_restarts")]
+    pub restarts: usize,
+}
+
+fn d_true() -> bool {
+    true
+}
+fn d_tab() -> f64 {
+    DEFAULT_TAB_MM
+}
+fn d_seed() -> u64 {
+    DEFAULT_SEED
+}
+fn d_restarts() -> usize {
+    DEFAULT_RESTARTS
+}
+
+impl Default for NetSection {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            tabs_mm: d_tab(),
+            seed: d_seed(),
+            restarts: d_restarts(),
+        }
+    }
+}
+
+/// `[sheets]`: cut and print sheets of the net.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SheetsSection {
+    /// Write sheets at all.
+    #[serde(default = "d_true")]
+    pub enabled: bool,
+    /// Material name (see `wovenfold sheets --list`) or a path to a material TOML file.
+    #[serde(default = "d_material")]
+    pub material: String,
+    /// Sheet name (A4, Letter, A3, bed-600x400, ...) or "WxH" in mm.
+    #[serde(default = "d_sheet")]
+    pub sheet: String,
+    /// Colour profile name.
+    #[serde(default = "d_profile")]
+    pub profile: String,
+    /// Copies of each tile's net (a cell needs 2: warp and weft are the same part).
+    #[serde(default = "d_copies")]
+    pub copies: usize,
+    /// Also write a PDF of the sheets.
+    #[serde(default = "d_true")]
+    pub pdf: bool,
+}
+
+fn d_material() -> String {
+    "cardstock-300gsm".into()
+}
+fn d_sheet() -> String {
+    "A4".into()
+}
+fn d_profile() -> String {
+    "boxes".into()
+}
+fn d_copies() -> usize {
+    2
+}
+
+impl Default for SheetsSection {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            material: d_material(),
+            sheet: d_sheet(),
+            profile: d_profile(),
+            copies: d_copies(),
+            pdf: true,
+        }
+    }
+}
+
+/// Largest accepted number of copies in a job.
+pub const MAX_COPIES: usize = 1000;
+
+/// A job that cannot be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum JobError {
+    /// The TOML is malformed or has an unknown key.
+    #[error("{0}")]
+    Toml(String),
+    /// A value is out of range.
+    #[error("{0}")]
+    Param(#[from] ParamError),
+}
+
+impl Job {
+    /// Parses and validates a job.
+    pub fn parse(text: &str) -> Result<Self, JobError> {
+        let job: Job = toml::from_str(text).map_err(|e| {
+            // One line: toml's message plus the location.
+            let msg = e.message().to_string();
+            let at = e
+                .span()
+                .map(|s| {
+                    let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
+                    format!(" (line {line})")
+                })
+                .unwrap_or_default();
+            JobError::Toml(format!("job: {msg}{at}").replace('\n', " "))
+        })?;
+        job.tile_params()?;
+        job.parts()?;
+        for f in &job.output.formats {
+            if f != "obj" && f != "stl" {
+                return Err(ParamError::new("output.formats", f, "obj, stl").into());
+            }
+        }
+        if !(job.net.tabs_mm.is_finite() && (0.0..=100.0).contains(&job.net.tabs_mm)) {
+            return Err(ParamError::new("net.tabs_mm", job.net.tabs_mm, "0..=100 (mm)").into());
+        }
+        if job.net.restarts == 0 || job.net.restarts > 10_000 {
+            return Err(ParamError::new("net.restarts", job.net.restarts, "1..=10000").into());
+        }
+        if job.sheets.copies == 0 || job.sheets.copies > MAX_COPIES {
+            return Err(ParamError::new(
+                "sheets.copies",
+                job.sheets.copies,
+                &format!("1..={MAX_COPIES}"),
+            )
+            .into());
+        }
+        Ok(job)
+    }
+
+    /// The embedded default job.
+    pub fn default_job() -> Self {
+        Self::parse(DEFAULT_JOB).expect("the embedded default job is valid")
+    }
+
+    /// Validated tile parameters.
+    pub fn tile_params(&self) -> Result<TileParams, ParamError> {
+        let t = &self.tile;
+        let scheme = Scheme::parse(&t.scheme).map_err(|mut e| {
+            e.name = "tile.scheme".into();
+            e
+        })?;
+        let smoothing = Smoothing::new(scheme, t.smooth).map_err(|mut e| {
+            e.name = "tile.smooth".into();
+            e
+        })?;
+        TileParams::new(t.a, t.b, smoothing, t.size_mm).map_err(|mut e| {
+            e.name = format!("tile.{}", if e.name == "size" { "size_mm" } else { &e.name });
+            e
+        })
+    }
+
+    /// Validated output parts.
+    pub fn parts(&self) -> Result<Vec<Part>, ParamError> {
+        self.output
+            .parts
+            .iter()
+            .map(|p| {
+                Part::parse(p).map_err(|mut e| {
+                    e.name = "output.parts".into();
+                    e
+                })
+            })
+            .collect()
+    }
+
+    /// Unfolder options of the `[net]` section.
+    pub fn unfold_options(&self) -> UnfoldOptions {
+        UnfoldOptions {
+            seed: self.net.seed,
+            restarts: self.net.restarts,
+            tab_mm: self.net.tabs_mm,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_job_parses() {
+        let j = Job::default_job();
+        assert_eq!(j.tile_params().unwrap().a, 0.8);
+    }
+
+    #[test]
+    fn unknown_keys_are_named() {
+        let e = Job::parse("[tile]\nheight = 3\n").unwrap_err().to_string();
+        assert!(e.contains("height"), "{e}");
+        let e = Job::parse("[weeve]\n").unwrap_err().to_string();
+        assert!(e.contains("weeve"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_are_named() {
+        let e = Job::parse("[tile]\na = 1.5\n").unwrap_err().to_string();
+        assert!(e.contains("tile.a") && e.contains("1.5"), "{e}");
+        let e = Job::parse("[tile]\nsize_mm = -1\n").unwrap_err().to_string();
+        assert!(e.contains("tile.size_mm"), "{e}");
+        let e = Job::parse("[output]\nparts = [\"both\"]\n").unwrap_err().to_string();
+        assert!(e.contains("both"), "{e}");
+        let e = Job::parse("[tile]\nsmooth = 9\n").unwrap_err().to_string();
+        assert!(e.contains("tile.smooth"), "{e}");
+    }
+}

@@ -31,11 +31,13 @@
 #![forbid(unsafe_code)]
 
 pub mod curve;
+pub mod figures;
 pub mod job;
 pub mod mesh;
 pub mod net;
 pub mod output;
 pub mod params;
+pub mod preview;
 pub mod sheets;
 pub mod tile;
 pub mod tolerance;

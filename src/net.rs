@@ -177,3 +177,34 @@ impl Net {
         self.cuts.iter().map(|c| c.a.distance(c.b)).sum()
     }
 }
+
+impl Net {
+    /// Applies a rigid motion to everything of piece `pid` (faces, tabs, folds, cuts).
+    pub fn transform_piece(&mut self, pid: usize, f: impl Fn(DVec2) -> DVec2) {
+        let p = &mut self.pieces[pid];
+        for face in &mut p.faces {
+            face.polygon.iter_mut().for_each(|q| *q = f(*q));
+        }
+        for tab in &mut p.tabs {
+            tab.polygon.iter_mut().for_each(|q| *q = f(*q));
+        }
+        for fold in self.folds.iter_mut().filter(|x| x.piece == pid) {
+            fold.a = f(fold.a);
+            fold.b = f(fold.b);
+        }
+        for cut in self.cuts.iter_mut().filter(|x| x.piece == pid) {
+            cut.a = f(cut.a);
+            cut.b = f(cut.b);
+        }
+    }
+
+    /// All points of piece `pid` (faces and tabs).
+    pub fn piece_points(&self, pid: usize) -> Vec<DVec2> {
+        let p = &self.pieces[pid];
+        p.faces
+            .iter()
+            .flat_map(|f| f.polygon.iter().copied())
+            .chain(p.tabs.iter().flat_map(|t| t.polygon.iter().copied()))
+            .collect()
+    }
+}

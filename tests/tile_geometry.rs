@@ -515,7 +515,7 @@ fn grid_gauss_bonnet_with_the_crates_angles() {
         for (name, mesh) in [("warp", c.tile.warp.clone()), ("weft", c.tile.weft())] {
             let total: f64 = mesh.angle_defects().iter().sum();
             let err = (total.to_degrees() - 720.0).abs();
-            if !(err <= 1e-9) {
+            if err.is_nan() || err > 1e-9 {
                 failures.push(format!("{} {name} ({err:.3e} degrees)", c.name));
             }
         }
@@ -609,35 +609,66 @@ fn grid_sizes_grow_with_the_rounds() {
 // ---------------------------------------------------------------------------------------------
 // The reference rows of tile.md.
 
+/// One reference row of tile.md.
+struct Row {
+    a: f64,
+    b: f64,
+    scheme: Scheme,
+    rounds: u32,
+    corners: usize,
+    volume: f64,
+    /// Warp area, as printed (6 decimals).
+    area: &'static str,
+    /// Angle sum at O in degrees, as printed (3 decimals).
+    angle: &'static str,
+}
+
+const fn row(
+    a: f64,
+    b: f64,
+    scheme: Scheme,
+    rounds: u32,
+    corners: usize,
+    area: &'static str,
+    angle: &'static str,
+) -> Row {
+    Row {
+        a,
+        b,
+        scheme,
+        rounds,
+        corners,
+        volume: 4.0,
+        area,
+        angle,
+    }
+}
+
 #[test]
 fn reference_rows_of_the_spec() {
-    // (a, b, scheme, rounds, corners, volume, area, angle sum at O in degrees)
-    let rows: [(f64, f64, Scheme, u32, usize, f64, &str, &str); 6] = [
-        (1.0, 0.0, Scheme::Corner, 0, 8, 4.0, "18.928203", "480.000"),
-        (1.0, 1.0, Scheme::Corner, 0, 8, 4.0, "23.313708", "564.230"),
-        (0.5, 0.5, Scheme::Corner, 0, 12, 4.0, "17.700170", "432.759"),
-        (
-            0.75,
-            0.25,
-            Scheme::Corner,
-            0,
-            12,
-            4.0,
-            "18.446152",
-            "459.296",
-        ),
-        (0.5, 0.5, Scheme::Corner, 1, 20, 4.0, "17.440552", "420.905"),
-        (0.5, 0.5, Scheme::Vertex, 1, 16, 4.0, "17.234825", "414.453"),
+    let rows = [
+        row(1.0, 0.0, Scheme::Corner, 0, 8, "18.928203", "480.000"),
+        row(1.0, 1.0, Scheme::Corner, 0, 8, "23.313708", "564.230"),
+        row(0.5, 0.5, Scheme::Corner, 0, 12, "17.700170", "432.759"),
+        row(0.75, 0.25, Scheme::Corner, 0, 12, "18.446152", "459.296"),
+        row(0.5, 0.5, Scheme::Corner, 1, 20, "17.440552", "420.905"),
+        row(0.5, 0.5, Scheme::Vertex, 1, 16, "17.234825", "414.453"),
     ];
-    for (a, b, scheme, n, corners, volume, area, angle) in rows {
-        let what = format!("a={a} b={b} {scheme} x{n}");
-        let t = tile(a, b, scheme, n);
-        assert_eq!(t.curve.corners(), corners, "{what}: corners of the curve");
-        assert_close(t.warp.volume(), volume, 1e-12, &format!("{what}: volume"));
-        assert_eq!(format!("{:.6}", t.warp.area()), area, "{what}: area");
+    for r in rows {
+        let what = format!("a={} b={} {} x{}", r.a, r.b, r.scheme, r.rounds);
+        let t = tile(r.a, r.b, r.scheme, r.rounds);
+        assert_eq!(t.curve.corners(), r.corners, "{what}: corners of the curve");
+        assert_close(t.warp.volume(), r.volume, 1e-12, &format!("{what}: volume"));
+        assert_close(
+            t.weft().volume(),
+            r.volume,
+            1e-12,
+            &format!("{what}: weft volume"),
+        );
+        assert_eq!(format!("{:.6}", t.warp.area()), r.area, "{what}: area");
         assert_eq!(
             format!("{:.3}", t.centre_angle_sum().to_degrees()),
-            angle,
+            r.angle,
             "{what}: angle sum at O"
         );
     }

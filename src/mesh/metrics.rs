@@ -50,7 +50,7 @@ pub fn loop_diameter(points: &[DVec3]) -> f64 {
 pub fn corner_angle(prev: DVec3, at: DVec3, next: DVec3, normal: Option<DVec3>) -> f64 {
     let d0 = prev - at;
     let d1 = next - at;
-    let ang = d0.angle_between(d1);
+    let ang = d0.cross(d1).length().atan2(d0.dot(d1));
     match normal {
         // Walking prev -> at -> next counter-clockwise about n, a left turn is convex.
         Some(n) if (at - prev).cross(next - at).dot(n) < 0.0 => std::f64::consts::TAU - ang,

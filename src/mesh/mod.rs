@@ -15,6 +15,7 @@ pub mod topology;
 use glam::{DMat3, DVec3};
 use serde::{Deserialize, Serialize};
 
+pub use check::{CheckOptions, MeshReport};
 pub use topology::{EdgeId, Topology};
 
 /// A face of the cell (the cube, or a hexahedral cell mapped from it).

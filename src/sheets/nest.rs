@@ -1,1 +1,504 @@
-//! (in progress)
+//! Nesting: packing part outlines onto as few sheets as possible, inside the margins, at least
+//! the spacing apart, turned by quarter turns or (optionally) free angles.
+//!
+//! Input outlines are simple polygons in net coordinates (mm, y up), counter-clockwise (a
+//! clockwise outline is reversed), already kerf-compensated. Output placements map net points
+//! to sheet coordinates (mm, origin top-left, y down) by [`Placed::to_sheet`].
+//!
+//! [`nest`] is a bottom-left fill: parts in decreasing area, each on the first sheet where it
+//! fits, at the best of its rotations. Candidate positions come from a conservative raster of
+//! the *spacing envelopes* (outlines grown by half the spacing), so a position the raster
+//! accepts is collision-free by construction; the chosen one is then slid against its
+//! neighbours with an exact triangle test ([`crate::unfold::overlap`]). Two gravities (rows and
+//! columns) are tried and the better result kept. Everything is deterministic: no clocks, no
+//! randomness, no hash-order iteration. [`row_pack`] is the bounding-box shelf baseline.
+//! `docs/nesting.md` explains the choices and gives measured utilisation.
+
+mod raster;
+mod search;
+mod shape;
+
+pub use search::SLIDE_MIN_STEP_MM;
+pub use shape::{ENVELOPE_ARC_STEP_RAD, ENVELOPE_SLACK_MM, FREE_ANGLES, MIN_PART_AREA_MM2};
+
+use glam::DVec2;
+use search::{Frame, Gravity, Sheet};
+use shape::{Oriented, Prepared};
+
+/// Default margin between the parts and the sheet edge (mm), as for printed sheets.
+pub const DEFAULT_MARGIN_MM: f64 = 10.0;
+/// Default spacing between parts (mm): room for a knife or two laser kerfs, *proposed*.
+pub const DEFAULT_SPACING_MM: f64 = 2.0;
+/// Largest sheet side accepted (mm).
+pub const MAX_SHEET_MM: f64 = 10_000.0;
+/// Largest spacing accepted (mm).
+pub const MAX_SPACING_MM: f64 = 100.0;
+
+/// Raster cells aimed at per sheet: the cell side is `sqrt(sheet area / TARGET_CELLS)` (2 mm
+/// on a 600 x 400 mm bed, about 1 mm on A4), unless the smallest part asks for finer cells.
+const TARGET_CELLS: f64 = 60_000.0;
+/// The cell side is at most the smallest part's smaller extent divided by this.
+const CELLS_PER_PART: f64 = 16.0;
+/// Smallest raster cell (mm).
+const MIN_CELL_MM: f64 = 0.25;
+/// Largest number of raster cells per sheet (bounds memory: 8 Mi cells = 1 MiB).
+const MAX_CELLS: f64 = 8.0 * 1024.0 * 1024.0;
+/// Best raster candidates per part that are slid exactly before the final choice.
+const SLIDE_CANDIDATES: usize = 3;
+
+/// A part to nest.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Part {
+    /// Name used in errors and by the caller (for example `"tile-1/piece-0"`).
+    pub id: String,
+    /// Simple polygon, counter-clockwise, net coordinates (mm, y up), kerf-compensated.
+    pub outline: Vec<DVec2>,
+}
+
+/// Sheet size, margins, spacing and rotation freedom.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NestOptions {
+    /// Sheet width (mm), `0 < w <= MAX_SHEET_MM`.
+    pub sheet_w_mm: f64,
+    /// Sheet height (mm), `0 < h <= MAX_SHEET_MM`.
+    pub sheet_h_mm: f64,
+    /// Margin kept free along every edge (mm), `0 <= margin < min(w, h) / 2`.
+    pub margin_mm: f64,
+    /// Smallest distance between two parts (mm), `0 <= spacing <= MAX_SPACING_MM`.
+    pub spacing_mm: f64,
+    /// Also try free angles ([`FREE_ANGLES`] even steps and each part's minimum-area bounding
+    /// box), not just the four quarter turns.
+    pub free_rotation: bool,
+}
+
+impl Default for NestOptions {
+    /// A4 portrait with the default margin and spacing, free rotation.
+    fn default() -> Self {
+        Self {
+            sheet_w_mm: 210.0,
+            sheet_h_mm: 297.0,
+            margin_mm: DEFAULT_MARGIN_MM,
+            spacing_mm: DEFAULT_SPACING_MM,
+            free_rotation: true,
+        }
+    }
+}
+
+/// Where one part went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placed {
+    /// Index of the part in the input.
+    pub part: usize,
+    /// Sheet number (0-based).
+    pub sheet: usize,
+    /// Rotation on the sheet (radians, clockwise as seen on the y-down sheet).
+    pub rotation_rad: f64,
+    /// Translation on the sheet (mm), applied after the rotation.
+    pub offset: DVec2,
+}
+
+impl Placed {
+    /// Maps a net point (mm, y up) to the sheet (mm, origin top-left, y down):
+    /// `R(rotation) * (p.x, -p.y) + offset`.
+    pub fn to_sheet(&self, p: DVec2) -> DVec2 {
+        shape::to_sheet(self.rotation_rad, p) + self.offset
+    }
+}
+
+/// The result of nesting.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Nesting {
+    /// One placement per part, in input order (`placed[i].part == i`).
+    pub placed: Vec<Placed>,
+    /// Number of sheets used.
+    pub sheets: usize,
+    /// Per sheet: area of its parts / area of the whole sheet (0..1).
+    pub utilisation: Vec<f64>,
+}
+
+impl Nesting {
+    /// Area of all parts / area of all sheets used (0 for no sheets).
+    pub fn total_utilisation(&self) -> f64 {
+        if self.sheets == 0 {
+            return 0.0;
+        }
+        self.utilisation.iter().sum::<f64>() / self.sheets as f64
+    }
+}
+
+/// Why parts cannot be nested.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NestError {
+    /// An option is out of its range.
+    #[error("{name} = {value} is out of range: expected {range}")]
+    InvalidOption {
+        /// The option's field name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range.
+        range: String,
+    },
+    /// A part outline is unusable (too few points, non-finite, zero area).
+    #[error("part {part:?} cannot be nested: {reason}")]
+    InvalidPart {
+        /// The part's id.
+        part: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A part fits on the sheet in none of its rotations.
+    #[error(
+        "part {part:?} ({part_w_mm:.1} x {part_h_mm:.1} mm) fits in no rotation on the \
+         {sheet_w_mm:.1} x {sheet_h_mm:.1} mm sheet inside its margins: choose a larger sheet \
+         or a smaller tile"
+    )]
+    PartTooLarge {
+        /// The part's id.
+        part: String,
+        /// Width of the part's bounding box as given (mm).
+        part_w_mm: f64,
+        /// Height of the part's bounding box as given (mm).
+        part_h_mm: f64,
+        /// Sheet width (mm).
+        sheet_w_mm: f64,
+        /// Sheet height (mm).
+        sheet_h_mm: f64,
+    },
+}
+
+/// Checks every option against its range.
+fn validate(o: &NestOptions) -> Result<(), NestError> {
+    let bad = |name, value, range: String| Err(NestError::InvalidOption { name, value, range });
+    for (name, v) in [("sheet_w_mm", o.sheet_w_mm), ("sheet_h_mm", o.sheet_h_mm)] {
+        if !(v.is_finite() && v > 0.0 && v <= MAX_SHEET_MM) {
+            return bad(name, v, format!("0 < {name} <= {MAX_SHEET_MM} (mm)"));
+        }
+    }
+    let half = o.sheet_w_mm.min(o.sheet_h_mm) / 2.0;
+    if !(o.margin_mm.is_finite() && o.margin_mm >= 0.0 && o.margin_mm < half) {
+        return bad(
+            "margin_mm",
+            o.margin_mm,
+            format!("0 <= margin_mm < {half} (half the shorter sheet side, mm)"),
+        );
+    }
+    if !(o.spacing_mm.is_finite() && (0.0..=MAX_SPACING_MM).contains(&o.spacing_mm)) {
+        return bad(
+            "spacing_mm",
+            o.spacing_mm,
+            format!("0 <= spacing_mm <= {MAX_SPACING_MM} (mm)"),
+        );
+    }
+    Ok(())
+}
+
+fn too_large(part: &Part, o: &NestOptions) -> NestError {
+    let (lo, hi) = shape::bbox(part.outline.iter().copied());
+    NestError::PartTooLarge {
+        part: part.id.clone(),
+        part_w_mm: hi.x - lo.x,
+        part_h_mm: hi.y - lo.y,
+        sheet_w_mm: o.sheet_w_mm,
+        sheet_h_mm: o.sheet_h_mm,
+    }
+}
+
+/// Per-sheet utilisation from placements.
+fn utilisation(placed: &[Placed], areas: &[f64], sheets: usize, o: &NestOptions) -> Vec<f64> {
+    let mut u = vec![0.0; sheets];
+    for p in placed {
+        u[p.sheet] += areas[p.part];
+    }
+    u.iter()
+        .map(|a| a / (o.sheet_w_mm * o.sheet_h_mm))
+        .collect()
+}
+
+/// Nests `parts` onto as few sheets of `opts` as it can (see the module docs).
+///
+/// Errors: [`NestError::InvalidOption`] for an option out of range,
+/// [`NestError::InvalidPart`] for a degenerate outline, [`NestError::PartTooLarge`] when a part
+/// fits in no allowed rotation. An empty `parts` gives zero sheets.
+pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
+    validate(opts)?;
+    let mut prepared = parts
+        .iter()
+        .map(|p| shape::prepare(p, opts.spacing_mm, opts.free_rotation))
+        .collect::<Result<Vec<Prepared>, _>>()?;
+    for i in 0..prepared.len() {
+        prepared[i].class = (0..i)
+            .find(|&j| parts[j].outline == parts[i].outline)
+            .unwrap_or(i);
+    }
+    let frame = frame_for(&prepared, opts);
+    // Oriented copies per class (an empty list for parts that are not the first of a class).
+    let orients: Vec<Vec<Oriented>> = prepared
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if p.class != i {
+                return Vec::new();
+            }
+            p.angles
+                .iter()
+                .map(|&a| Oriented::new(p, a, frame.cell))
+                .collect()
+        })
+        .collect();
+    for (i, p) in prepared.iter().enumerate() {
+        if !orients[p.class].iter().any(|o| frame.range(o).is_some()) {
+            return Err(too_large(&parts[i], opts));
+        }
+    }
+    let mut order: Vec<usize> = (0..parts.len()).collect();
+    order.sort_by(|&a, &b| prepared[b].area.total_cmp(&prepared[a].area).then(a.cmp(&b)));
+    let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
+    let mut best: Option<Nesting> = None;
+    for g in [Gravity::Up, Gravity::Left] {
+        let placed = fill(&prepared, &orients, &frame, &order, g);
+        let sheets = placed.iter().map(|p| p.sheet + 1).max().unwrap_or(0);
+        let utilisation = utilisation(&placed, &areas, sheets, opts);
+        let cand = Nesting {
+            placed,
+            sheets,
+            utilisation,
+        };
+        if best.as_ref().is_none_or(|b| better(&cand, b)) {
+            best = Some(cand);
+        }
+    }
+    Ok(best.unwrap_or(Nesting {
+        placed: Vec::new(),
+        sheets: 0,
+        utilisation: Vec::new(),
+    }))
+}
+
+/// Fewer sheets, then fuller early sheets (lexicographic utilisation).
+fn better(a: &Nesting, b: &Nesting) -> bool {
+    if a.sheets != b.sheets {
+        return a.sheets < b.sheets;
+    }
+    for (x, y) in a.utilisation.iter().zip(&b.utilisation) {
+        if (x - y).abs() > 1e-12 {
+            return x > y;
+        }
+    }
+    false
+}
+
+/// Raster geometry for these parts on this sheet.
+fn frame_for(prepared: &[Prepared], o: &NestOptions) -> Frame {
+    let sheet_area = o.sheet_w_mm * o.sheet_h_mm;
+    let smallest = prepared
+        .iter()
+        .map(|p| {
+            let (lo, hi) = shape::bbox(p.outline.iter().copied());
+            (hi.x - lo.x).min(hi.y - lo.y)
+        })
+        .fold(f64::INFINITY, f64::min);
+    let cell = (sheet_area / TARGET_CELLS)
+        .sqrt()
+        .min(smallest / CELLS_PER_PART)
+        .max(MIN_CELL_MM)
+        .max((sheet_area / MAX_CELLS).sqrt());
+    let reach = o.spacing_mm / 2.0 / (ENVELOPE_ARC_STEP_RAD / 2.0).cos() + ENVELOPE_SLACK_MM;
+    Frame {
+        w: o.sheet_w_mm,
+        h: o.sheet_h_mm,
+        margin: o.margin_mm,
+        cell,
+        pad: (reach / cell).ceil() as usize + 2,
+        grid_cell: (8.0 * cell).max(1.0),
+    }
+}
+
+/// One bottom-left fill pass in `order` with gravity `g`; placements in input order.
+fn fill(
+    prepared: &[Prepared],
+    orients: &[Vec<Oriented>],
+    frame: &Frame,
+    order: &[usize],
+    g: Gravity,
+) -> Vec<Placed> {
+    let usable = (frame.w - 2.0 * frame.margin) * (frame.h - 2.0 * frame.margin);
+    let mut sheets: Vec<Sheet> = Vec::new();
+    let mut placed: Vec<Option<Placed>> = vec![None; prepared.len()];
+    for &pi in order {
+        let part = &prepared[pi];
+        let class = part.class;
+        let mut spot = None;
+        for (s, sheet) in sheets.iter_mut().enumerate() {
+            if usable - sheet.area < part.area {
+                continue;
+            }
+            if let Some(found) = best_on(sheet, frame, &orients[class], class, g) {
+                spot = Some((s, found));
+                break;
+            }
+        }
+        let (s, (ri, p)) = match spot {
+            Some(x) => x,
+            None => {
+                let mut sheet = Sheet::new(frame);
+                // Always succeeds: the part was checked to fit an empty sheet.
+                let Some(found) = best_on(&mut sheet, frame, &orients[class], class, g) else {
+                    continue;
+                };
+                sheets.push(sheet);
+                (sheets.len() - 1, found)
+            }
+        };
+        let o = &orients[class][ri];
+        sheets[s].place(frame, o, p, part.area);
+        placed[pi] = Some(Placed {
+            part: pi,
+            sheet: s,
+            rotation_rad: o.angle,
+            offset: o.t0 + p,
+        });
+    }
+    placed.into_iter().flatten().collect()
+}
+
+/// The best (rotation index, translation) for a part of class `class` on `sheet`.
+fn best_on(
+    sheet: &mut Sheet,
+    frame: &Frame,
+    orients: &[Oriented],
+    class: usize,
+    g: Gravity,
+) -> Option<(usize, DVec2)> {
+    let mut cands: Vec<((f64, f64), usize, DVec2)> = orients
+        .iter()
+        .enumerate()
+        .filter_map(|(ri, o)| {
+            let p = sheet.scan(frame, o, (class, ri), g)?;
+            Some((g.score(o, p), ri, p))
+        })
+        .collect();
+    cands.sort_by(|a, b| cmp_score(a.0, b.0).then(a.1.cmp(&b.1)));
+    let empty = sheet.len() == 0;
+    cands
+        .into_iter()
+        .take(SLIDE_CANDIDATES)
+        .map(|(_, ri, p)| {
+            let o = &orients[ri];
+            let p = if empty { p } else { sheet.slide(frame, o, p, g) };
+            (g.score(o, p), ri, p)
+        })
+        .min_by(|a, b| cmp_score(a.0, b.0).then(a.1.cmp(&b.1)))
+        .map(|(_, ri, p)| (ri, p))
+}
+
+fn cmp_score(a: (f64, f64), b: (f64, f64)) -> std::cmp::Ordering {
+    a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1))
+}
+
+/// The baseline: each part's axis-aligned bounding box, landscape when it fits (else turned a
+/// quarter), left to right in shelves top to bottom, a new sheet when a shelf does not fit.
+/// Same errors as [`nest`].
+pub fn row_pack(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
+    validate(opts)?;
+    let prepared = parts
+        .iter()
+        .map(|p| shape::prepare(p, 0.0, false))
+        .collect::<Result<Vec<Prepared>, _>>()?;
+    let (m, s) = (opts.margin_mm, opts.spacing_mm);
+    let (uw, uh) = (opts.sheet_w_mm - 2.0 * m, opts.sheet_h_mm - 2.0 * m);
+    let (mut sheet, mut x, mut y, mut shelf) = (0usize, m, m, 0.0f64);
+    let mut placed = Vec::with_capacity(parts.len());
+    for (i, p) in prepared.iter().enumerate() {
+        let dims = |a: f64| {
+            let (lo, hi) = shape::bbox(p.outline.iter().map(|&q| shape::to_sheet(a, q)));
+            (a, lo, hi - lo)
+        };
+        let flat = dims(0.0);
+        let turned = dims(std::f64::consts::FRAC_PI_2);
+        let (first, second) = if flat.2.y <= turned.2.y {
+            (flat, turned)
+        } else {
+            (turned, flat)
+        };
+        let fits = |d: &DVec2| d.x <= uw + search::CONTAIN_EPS_MM && d.y <= uh + search::CONTAIN_EPS_MM;
+        let (angle, lo, size) = [first, second]
+            .into_iter()
+            .find(|c| fits(&c.2))
+            .ok_or_else(|| too_large(&parts[i], opts))?;
+        if x + size.x > opts.sheet_w_mm - m + search::CONTAIN_EPS_MM {
+            (x, y, shelf) = (m, y + shelf + s, 0.0);
+        }
+        if y + size.y > opts.sheet_h_mm - m + search::CONTAIN_EPS_MM {
+            (sheet, x, y, shelf) = (sheet + 1, m, m, 0.0);
+        }
+        placed.push(Placed {
+            part: i,
+            sheet,
+            rotation_rad: angle,
+            offset: DVec2::new(x, y) - lo,
+        });
+        x += size.x + s;
+        shelf = shelf.max(size.y);
+    }
+    let sheets = if placed.is_empty() { 0 } else { sheet + 1 };
+    let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
+    let utilisation = utilisation(&placed, &areas, sheets, opts);
+    Ok(Nesting {
+        placed,
+        sheets,
+        utilisation,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rect(id: &str, w: f64, h: f64) -> Part {
+        Part {
+            id: id.into(),
+            outline: vec![
+                DVec2::ZERO,
+                DVec2::new(w, 0.0),
+                DVec2::new(w, h),
+                DVec2::new(0.0, h),
+            ],
+        }
+    }
+
+    #[test]
+    fn too_large_names_part_and_sizes() {
+        let e = nest(&[rect("big", 300.0, 250.0)], &NestOptions::default()).unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("\"big\"") && msg.contains("300.0 x 250.0") && msg.contains("210.0 x 297.0"), "{msg}");
+        assert_eq!(row_pack(&[rect("big", 300.0, 250.0)], &NestOptions::default()).unwrap_err(), e);
+    }
+
+    #[test]
+    fn invalid_options_name_the_value() {
+        let o = NestOptions {
+            spacing_mm: -1.0,
+            ..NestOptions::default()
+        };
+        let msg = nest(&[], &o).unwrap_err().to_string();
+        assert!(msg.starts_with("spacing_mm = -1 is out of range"), "{msg}");
+    }
+
+    #[test]
+    fn squares_fill_a_sheet() {
+        let parts: Vec<Part> = (0..20).map(|i| rect(&format!("s{i}"), 40.0, 40.0)).collect();
+        let o = NestOptions {
+            sheet_w_mm: 200.0,
+            sheet_h_mm: 200.0,
+            margin_mm: 10.0,
+            spacing_mm: 4.0,
+            free_rotation: false,
+        };
+        let n = nest(&parts, &o).unwrap();
+        // 180 mm usable: 4 x 4 squares of 40 mm with 4 mm gaps (4 * 40 + 3 * 4 = 172).
+        assert_eq!(n.sheets, 2);
+        assert_eq!(n.placed.iter().filter(|p| p.sheet == 0).count(), 16);
+        assert_eq!(row_pack(&parts, &o).unwrap().sheets, 2);
+    }
+}

@@ -378,3 +378,90 @@ pub fn planarize(mesh: &Mesh, planarity_rel: f64) -> (Mesh, Vec<usize>) {
     }
     (out, split)
 }
+
+/// Which strategy produced a net.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Strategy {
+    /// The constructive tile strategy ([`tile_net`]).
+    Tile,
+    /// The general search ([`greedy`]).
+    General,
+}
+
+/// A finished unfolding: the (planarised) mesh the net refers to and the net with tabs.
+#[derive(Debug, Clone)]
+pub struct Unfolding {
+    /// The mesh the net's face indices refer to (input faces that were not planar are split
+    /// into triangles).
+    pub mesh: Mesh,
+    /// The net, in mm.
+    pub net: Net,
+    /// Input faces that were split into triangles.
+    pub split_faces: Vec<usize>,
+    /// The strategy used.
+    pub strategy: Strategy,
+    /// Overlapping pairs (faces and tabs) found by the final check; 0 unless the search failed.
+    pub overlaps: usize,
+    /// Tab placement report.
+    pub tabs: tabs::TabReport,
+}
+
+/// Gap between pieces in the net's own arrangement (mm).
+pub const PIECE_GAP_MM: f64 = 5.0;
+
+/// Unfolds a mesh (coordinates in mm): the tile strategy for tile meshes, the general search
+/// otherwise (and as a fallback), then tabs, then every piece turned to its smallest bounding
+/// box and the pieces set side by side.
+pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldError> {
+    let (planar, split_faces) = planarize(mesh, crate::tolerance::PLANARITY_REL);
+    let prep = Prepared::new(&planar)?;
+    let (fold, strategy) = match tile_net::unfold_tile(&prep) {
+        Some(l) => (l.fold, Strategy::Tile),
+        None => (greedy::search(&prep, opts).fold, Strategy::General),
+    };
+    let mut net = prep.net(&fold);
+    let tabs = tabs::add_tabs(&prep, &mut net, opts.tab_mm);
+    arrange(&mut net);
+    let overlaps = prep.count_overlaps(&net);
+    drop(prep);
+    Ok(Unfolding {
+        mesh: planar,
+        net,
+        split_faces,
+        strategy,
+        overlaps,
+        tabs,
+    })
+}
+
+/// Turns every piece to the orientation of its smallest-area bounding box (landscape) and
+/// places the pieces left to right, bottoms aligned at y = 0, [`PIECE_GAP_MM`] apart.
+pub fn arrange(net: &mut Net) {
+    let mut x = 0.0;
+    for pid in 0..net.pieces.len() {
+        let hull = geom2::convex_hull(&net.piece_points(pid));
+        let mut best = (f64::INFINITY, 0.0);
+        for i in 0..hull.len() {
+            let d = hull[(i + 1) % hull.len()] - hull[i];
+            let ang = -d.y.atan2(d.x);
+            let r = Rigid::rotation(ang);
+            let (lo, hi) = geom2::bbox(hull.iter().map(|&p| r.apply(p)));
+            let (w, h) = (hi.x - lo.x, hi.y - lo.y);
+            let a = w * h;
+            // Prefer landscape among equal areas.
+            let ang = if h > w { ang + std::f64::consts::FRAC_PI_2 } else { ang };
+            if a < best.0 - 1e-9 {
+                best = (a, ang);
+            }
+        }
+        let r = Rigid::rotation(best.1);
+        let (lo, hi) = geom2::bbox(hull.iter().map(|&p| r.apply(p)));
+        let t = Rigid {
+            rot: r.rot,
+            t: DVec2::new(x - lo.x, -lo.y),
+        };
+        net.transform_piece(pid, |p| t.apply(p));
+        x += hi.x - lo.x + PIECE_GAP_MM;
+    }
+}

@@ -1,10 +1,156 @@
-//! Glue tabs (filled in below).
+//! Glue tabs on cut edges.
+//!
+//! Every cut edge has two sides in the net; exactly one gets a tab. A tab is a trapezoid
+//! outside its face, standing on the edge: width `w = min(tab_mm, L / 2)` for an edge of
+//! length L, ends at 45 degrees, so it degenerates to a triangle (apex height L / 2) on short
+//! edges. A tab that would overlap a face or another tab of its piece is tried on the partner
+//! side, then shrunk (see [`SHRINK`]); if even the smallest tab fits on neither side the edge
+//! is left without a tab and counted in [`TabReport::missing`]. Tabs never overlap anything.
+
+use super::Prepared;
+use super::overlap::{Grid, OVERLAP_EPS_MM, Tri};
+use crate::net::{Net, Tab};
 use glam::DVec2;
+
+/// Width factors tried in turn, on the preferred side then the partner side.
+pub const SHRINK: [f64; 5] = [1.0, 0.7, 0.5, 0.35, 0.25];
+
+/// Tabs below this width (mm) are not worth cutting; an edge that allows no wider tab is left
+/// without one.
+pub const MIN_TAB_MM: f64 = 0.5;
+
+/// What tab placement achieved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TabReport {
+    /// Tabs placed at full width.
+    pub full: usize,
+    /// Tabs placed shrunk.
+    pub shrunk: usize,
+    /// Cut edges left without a tab.
+    pub missing: usize,
+}
+
 /// Triangles of a simple polygon (ear clipping).
-pub fn polygon_tris(poly: &[DVec2]) -> Vec<super::overlap::Tri> {
+pub fn polygon_tris(poly: &[DVec2]) -> Vec<Tri> {
     let p3: Vec<glam::DVec3> = poly.iter().map(|p| p.extend(0.0)).collect();
     crate::mesh::stl::triangulate_face(&p3)
         .into_iter()
         .map(|t| [poly[t[0]], poly[t[1]], poly[t[2]]])
         .collect()
+}
+
+/// The tab polygon (counter-clockwise) outside the edge a -> b of a counter-clockwise face,
+/// `None` when the tab would be narrower than [`MIN_TAB_MM`].
+pub fn tab_polygon(a: DVec2, b: DVec2, width: f64) -> Option<Vec<DVec2>> {
+    let d = b - a;
+    let len = d.length();
+    let w = width.min(0.5 * len);
+    if w < MIN_TAB_MM || len == 0.0 {
+        return None;
+    }
+    let t = d / len;
+    let n = DVec2::new(t.y, -t.x); // right of a -> b: outside a CCW face
+    let top = len - 2.0 * w;
+    let poly = if top <= 1e-9 * len {
+        vec![b, a, a + 0.5 * d + 0.5 * len * n]
+    } else {
+        vec![b, a, a + w * n + w * t, b + w * n - w * t]
+    };
+    // [b, a, ...] runs clockwise around the tab's interior on the right; make it CCW.
+    let mut poly = poly;
+    if super::geom2::signed_area2(&poly) < 0.0 {
+        poly.reverse();
+    }
+    Some(poly)
+}
+
+/// Adds tabs of nominal width `tab_mm` to every cut edge of the net (none when `tab_mm` is 0).
+pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
+    let mut report = TabReport::default();
+    if tab_mm <= 0.0 {
+        return report;
+    }
+    let nfaces = prep.mesh.faces.len();
+    // One grid per piece holding its faces and placed tabs.
+    let cell = 2.0 * prep.typical_edge.max(tab_mm);
+    let mut grids: Vec<Grid> = net
+        .pieces
+        .iter()
+        .map(|p| {
+            let mut g = Grid::new(cell, OVERLAP_EPS_MM);
+            for f in &p.faces {
+                for t in prep.face_tris(f.face, &f.polygon) {
+                    g.insert(f.face, t);
+                }
+            }
+            g
+        })
+        .collect();
+    // Pair the two sides of every cut edge, in edge-id order.
+    let mut sides: Vec<Vec<usize>> = vec![Vec::new(); prep.topo.edges.len()];
+    for (i, c) in net.cuts.iter().enumerate() {
+        sides[c.edge].push(i);
+    }
+    let mut next_owner = nfaces;
+    for (edge, s) in sides.iter().enumerate() {
+        if s.is_empty() {
+            continue;
+        }
+        // Preferred side: the longer face side first is arbitrary; use the first use, which is
+        // the lower face index, so the choice is deterministic.
+        let mut placed = false;
+        'outer: for (k, &factor) in SHRINK.iter().enumerate() {
+            for &ci in s {
+                let c = &net.cuts[ci];
+                let Some(poly) = tab_polygon(c.a, c.b, tab_mm * factor) else {
+                    continue;
+                };
+                let tris = polygon_tris(&poly);
+                let g = &grids[c.piece];
+                if tris.iter().any(|t| g.first_overlap(*t, |_| false).is_some()) {
+                    continue;
+                }
+                let (piece, face) = (c.piece, c.face);
+                for t in tris {
+                    grids[piece].insert(next_owner, t);
+                }
+                next_owner += 1;
+                net.pieces[piece].tabs.push(Tab {
+                    edge,
+                    face,
+                    polygon: poly,
+                });
+                if k == 0 {
+                    report.full += 1;
+                } else {
+                    report.shrunk += 1;
+                }
+                placed = true;
+                break 'outer;
+            }
+        }
+        if !placed {
+            report.missing += 1;
+        }
+    }
+    report
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trapezoid_and_triangle() {
+        let t = tab_polygon(DVec2::ZERO, DVec2::new(20.0, 0.0), 5.0).unwrap();
+        assert_eq!(t.len(), 4);
+        // Below the edge (outside a CCW face lying above it), area of the trapezoid.
+        assert!(t.iter().all(|p| p.y <= 1e-12));
+        let area = super::super::geom2::signed_area2(&t) / 2.0;
+        assert!((area - (20.0 + 10.0) / 2.0 * 5.0).abs() < 1e-9);
+        let tri = tab_polygon(DVec2::ZERO, DVec2::new(6.0, 0.0), 5.0).unwrap();
+        assert_eq!(tri.len(), 3);
+        assert!(tri.iter().any(|p| (p.y + 3.0).abs() < 1e-12));
+        assert!(tab_polygon(DVec2::ZERO, DVec2::new(0.5, 0.0), 5.0).is_none());
+    }
 }

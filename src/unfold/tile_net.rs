@@ -423,8 +423,7 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
             if options.iter().any(|o| o.is_empty()) {
                 return;
             }
-            let mut pick = vec![0usize; k];
-            self.combine(&options, 0, &mut pick, &mut Vec::new(), &mut |chosen| {
+            self.combine(&options, 0, &mut Vec::new(), &mut |chosen| {
                 let layout = self.layout(&arcs, chosen);
                 if best.as_ref().is_none_or(|b| layout.better_than(b)) {
                     best = Some(layout);
@@ -459,7 +458,6 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         &self,
         options: &'a [Vec<Hung>],
         depth: usize,
-        pick: &mut Vec<usize>,
         chosen: &mut Vec<&'a Hung>,
         visit: &mut dyn FnMut(&[&Hung]),
     ) {
@@ -480,7 +478,7 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
                 continue;
             }
             chosen.push(h);
-            self.combine(options, depth + 1, pick, chosen, visit);
+            self.combine(options, depth + 1, chosen, visit);
             chosen.pop();
         }
     }

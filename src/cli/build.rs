@@ -1,0 +1,94 @@
+//! `wovenfold build`: runs a job (the embedded default when no file is given).
+
+use super::tile::{encode_mesh, mesh_header, stats_json};
+use super::{CliError, CliResult, read_text};
+use clap::Args;
+use std::path::PathBuf;
+use wovenfold::job::{DEFAULT_JOB, Job};
+use wovenfold::mesh::obj;
+use wovenfold::output::OutputSet;
+use wovenfold::{Part, Tile, unfold};
+
+#[derive(Debug, Args)]
+pub struct BuildCmd {
+    /// The job file (TOML). Without it, the embedded default job runs.
+    pub job: Option<PathBuf>,
+    /// Output directory.
+    #[arg(short = 'o', long, default_value = "wovenfold-out")]
+    pub out: PathBuf,
+    /// Print the embedded default job and exit.
+    #[arg(long)]
+    pub print_default: bool,
+}
+
+pub fn run(c: BuildCmd) -> CliResult {
+    if c.print_default {
+        print!("{DEFAULT_JOB}");
+        return Ok(0);
+    }
+    let (job, source) = match &c.job {
+        Some(p) => (
+            Job::parse(&read_text(p)?).map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
+            p.display().to_string(),
+        ),
+        None => (Job::default_job(), "embedded default job".to_string()),
+    };
+    let params = job.tile_params().map_err(CliError::input)?;
+    let tile = Tile::new(&params).map_err(CliError::input)?;
+    let mut out = OutputSet::new();
+    let mut files: Vec<String> = Vec::new();
+    let mut add = |out: &mut OutputSet, name: String, bytes: Vec<u8>| {
+        files.push(name.clone());
+        out.add(c.out.join(&name), bytes);
+    };
+    let mut parts_json = Vec::new();
+    for part in job.parts().map_err(CliError::input)? {
+        let meshes = tile.part_mm(part);
+        for fmt in &job.output.formats {
+            let name = format!("{}.{fmt}", part.name());
+            let bytes = encode_mesh(std::path::Path::new(&name), &meshes, &mesh_header(&tile, part))?;
+            add(&mut out, name, bytes);
+        }
+        parts_json.push(stats_json(&tile, part, &meshes));
+    }
+    let mut net_json = serde_json::Value::Null;
+    if job.net.enabled {
+        let mesh = tile.part_mm(Part::Warp).remove(0).1;
+        let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(CliError::input)?;
+        if u.overlaps > 0 {
+            return Err(CliError::failed(format!(
+                "the net has {} overlapping pairs; nothing was written",
+                u.overlaps
+            )));
+        }
+        let title = format!("net of the tile a={} b={}", params.a, params.b);
+        add(&mut out, "net.json".into(), u.net.to_json().into_bytes());
+        add(
+            &mut out,
+            "net.obj".into(),
+            obj::write_obj(&[("net_mesh", &u.mesh)], &title).into_bytes(),
+        );
+        add(
+            &mut out,
+            "net-preview.svg".into(),
+            wovenfold::preview::net_svg(&u.net, &title).into_bytes(),
+        );
+        net_json = super::unfold::summary_json(&u, None);
+    }
+    let summary = serde_json::json!({
+        "job": source,
+        "tile": {
+            "a": params.a, "b": params.b,
+            "smooth": params.smoothing.rounds, "scheme": params.smoothing.scheme.name(),
+            "size_mm": params.size_mm,
+        },
+        "parts": parts_json,
+        "net": net_json,
+        "files": files,
+    });
+    let text = serde_json::to_string_pretty(&summary).expect("summary serialises") + "\n";
+    out.add(c.out.join("summary.json"), text);
+    let written = out.commit().map_err(CliError::failed)?;
+    println!("wrote {} files to {}", written.len(), c.out.display());
+    Ok(0)
+}

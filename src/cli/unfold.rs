@@ -1,0 +1,148 @@
+//! `wovenfold unfold`: a tile or an OBJ mesh to a net (JSON), its mesh (OBJ) and a preview.
+
+use super::{CliError, CliResult, TileArgs};
+use clap::Args;
+use std::path::PathBuf;
+use std::time::Instant;
+use wovenfold::mesh::{Mesh, obj};
+use wovenfold::output::OutputSet;
+use wovenfold::params::{self, validate_size};
+use wovenfold::unfold::{self, UnfoldOptions, Unfolding};
+use wovenfold::{Part, Tile};
+
+#[derive(Debug, Args)]
+pub struct UnfoldCmd {
+    /// Unfold this OBJ mesh instead of a tile (units are taken as mm unless --size is given).
+    #[arg(long)]
+    pub mesh: Option<PathBuf>,
+    /// Height parameter a of the tile, 0 < a <= 1.
+    #[arg(long, default_value_t = params::DEFAULT_A, allow_negative_numbers = true)]
+    pub a: f64,
+    /// Width parameter b of the tile, 0 <= b <= 1.
+    #[arg(long, default_value_t = params::DEFAULT_B, allow_negative_numbers = true)]
+    pub b: f64,
+    /// Smoothing rounds (0..=6).
+    #[arg(long, default_value_t = 0)]
+    pub smooth: u32,
+    /// Smoothing scheme: corner, vertex or limit.
+    #[arg(long, default_value = "limit")]
+    pub scheme: String,
+    /// Tile part: warp or weft (the same shape; cell is two solids and unfolds as two nets).
+    #[arg(long, default_value = "warp")]
+    pub part: String,
+    /// Tile: the cell edge in mm (default 50). Mesh: scale so that the largest side of the
+    /// bounding box is this many mm.
+    #[arg(long, allow_negative_numbers = true)]
+    pub size: Option<f64>,
+    /// Glue-tab width in mm (0 = no tabs).
+    #[arg(long, default_value_t = unfold::DEFAULT_TAB_MM, allow_negative_numbers = true)]
+    pub tabs: f64,
+    /// Seed of the randomised general search.
+    #[arg(long, default_value_t = unfold::DEFAULT_SEED)]
+    pub seed: u64,
+    /// Restarts of the general search (its budget).
+    #[arg(long, default_value_t = unfold::DEFAULT_RESTARTS)]
+    pub restarts: usize,
+    /// The net as JSON.
+    #[arg(short = 'o', long)]
+    pub output: PathBuf,
+    /// The mesh the net's face indices refer to, as OBJ.
+    #[arg(long)]
+    pub obj: PathBuf,
+    /// A preview SVG of the net.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+}
+
+/// Validated unfolder options.
+pub fn options(tabs: f64, seed: u64, restarts: usize) -> Result<UnfoldOptions, CliError> {
+    if !(tabs.is_finite() && (0.0..=100.0).contains(&tabs)) {
+        return Err(CliError::input(format!(
+            "tabs = {tabs} is out of range: allowed 0..=100 (mm)"
+        )));
+    }
+    if restarts == 0 || restarts > 10_000 {
+        return Err(CliError::input(format!(
+            "restarts = {restarts} is out of range: allowed 1..=10000"
+        )));
+    }
+    Ok(UnfoldOptions {
+        seed,
+        restarts,
+        tab_mm: tabs,
+    })
+}
+
+/// The summary object printed after an unfolding.
+pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
+    let (lo, hi) = u.net.bounds().unwrap_or_default();
+    let mut v = serde_json::json!({
+        "pieces": u.net.pieces.len(),
+        "overlaps": u.overlaps,
+        "cut_length_mm": u.net.cut_length(),
+        "min_hinge_mm": u.net.min_hinge(),
+        "width_mm": hi.x - lo.x,
+        "height_mm": hi.y - lo.y,
+        "faces": u.mesh.faces.len(),
+        "split_faces": u.split_faces.len(),
+        "strategy": u.strategy,
+        "tabs": { "full": u.tabs.full, "shrunk": u.tabs.shrunk, "missing": u.tabs.missing },
+    });
+    if let Some(s) = seconds {
+        v["seconds"] = serde_json::json!(s);
+    }
+    v
+}
+
+/// Reads an OBJ mesh and scales it so that its largest side is `size` mm (if given).
+pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliError> {
+    let mesh = obj::read_obj(path).map_err(CliError::input)?;
+    let Some(size) = size else {
+        return Ok(mesh);
+    };
+    validate_size("size", size).map_err(CliError::input)?;
+    let (lo, hi) = mesh.bounds().ok_or_else(|| CliError::input("the mesh has no vertices"))?;
+    let extent = (hi - lo).max_element();
+    if extent.is_nan() || extent <= 0.0 {
+        return Err(CliError::input("the mesh has zero extent and cannot be scaled"));
+    }
+    Ok(mesh.scaled(size / extent))
+}
+
+pub fn run(c: UnfoldCmd) -> CliResult {
+    let opts = options(c.tabs, c.seed, c.restarts)?;
+    let (mesh, title) = match &c.mesh {
+        Some(path) => (load_mesh(path, c.size)?, format!("net of {}", path.display())),
+        None => {
+            let targs = TileArgs {
+                a: c.a,
+                b: c.b,
+                smooth: c.smooth,
+                scheme: c.scheme.clone(),
+                size: c.size.unwrap_or(params::DEFAULT_SIZE_MM),
+            };
+            let params = targs.params()?;
+            let part = super::parse_part(&c.part)?;
+            if part == Part::Cell {
+                return Err(CliError::input(
+                    "part = cell is not one solid: allowed warp, weft (the same part)",
+                ));
+            }
+            let tile = Tile::new(&params).map_err(CliError::input)?;
+            let mesh = tile.part_mm(part).remove(0).1;
+            (mesh, format!("net of the {} tile a={} b={}", part.name(), params.a, params.b))
+        }
+    };
+    let t0 = Instant::now();
+    let u = unfold::unfold(&mesh, &opts).map_err(CliError::input)?;
+    let seconds = t0.elapsed().as_secs_f64();
+    let mut out = OutputSet::new();
+    out.add(&c.output, u.net.to_json());
+    out.add(&c.obj, obj::write_obj(&[("net_mesh", &u.mesh)], &title));
+    if let Some(svg) = &c.svg {
+        out.add(svg, wovenfold::preview::net_svg(&u.net, &title));
+    }
+    out.commit().map_err(CliError::failed)?;
+    println!("{}", summary_json(&u, Some(seconds)));
+    Ok(if u.overlaps == 0 { 0 } else { 1 })
+}
