@@ -10,7 +10,10 @@ use std::fmt::Write;
 pub const PREVIEW_MARGIN_MM: f64 = 5.0;
 
 fn pt(p: DVec2, lo: DVec2, h: f64) -> (f64, f64) {
-    (p.x - lo.x + PREVIEW_MARGIN_MM, h - (p.y - lo.y) - PREVIEW_MARGIN_MM)
+    (
+        p.x - lo.x + PREVIEW_MARGIN_MM,
+        h - (p.y - lo.y) - PREVIEW_MARGIN_MM,
+    )
 }
 
 fn path(points: &[DVec2], closed: bool, lo: DVec2, h: f64) -> String {
@@ -36,7 +39,10 @@ pub fn net_svg(net: &Net, title: &str) -> String {
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.3}mm" height="{h:.3}mm" viewBox="0 0 {w:.3} {h:.3}">"#
     );
     let _ = writeln!(s, "<title>{}</title>", xml_escape(title));
-    let _ = writeln!(s, r##"<g id="tabs" fill="#dddddd" stroke="#000000" stroke-width="0.2">"##);
+    let _ = writeln!(
+        s,
+        r##"<g id="tabs" fill="#dddddd" stroke="#000000" stroke-width="0.2">"##
+    );
     for p in &net.pieces {
         for t in &p.tabs {
             let _ = writeln!(s, r#"<path d="{}"/>"#, path(&t.polygon, true, lo, h));
@@ -50,12 +56,18 @@ pub fn net_svg(net: &Net, title: &str) -> String {
         }
     }
     let _ = writeln!(s, "</g>");
-    let _ = writeln!(s, r##"<g id="cuts" stroke="#000000" stroke-width="0.25" fill="none">"##);
+    let _ = writeln!(
+        s,
+        r##"<g id="cuts" stroke="#000000" stroke-width="0.25" fill="none">"##
+    );
     for c in &net.cuts {
         let _ = writeln!(s, r#"<path d="{}"/>"#, path(&[c.a, c.b], false, lo, h));
     }
     let _ = writeln!(s, "</g>");
-    for (kind, colour) in [(FoldKind::Mountain, "#d00000"), (FoldKind::Valley, "#0040d0")] {
+    for (kind, colour) in [
+        (FoldKind::Mountain, "#d00000"),
+        (FoldKind::Valley, "#0040d0"),
+    ] {
         let _ = writeln!(
             s,
             r#"<g id="folds-{kind:?}" stroke="{colour}" stroke-width="0.25" stroke-dasharray="2,1" fill="none">"#

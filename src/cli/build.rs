@@ -28,7 +28,8 @@ pub fn run(c: BuildCmd) -> CliResult {
     }
     let (job, source) = match &c.job {
         Some(p) => (
-            Job::parse(&read_text(p)?).map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
+            Job::parse(&read_text(p)?)
+                .map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
             p.display().to_string(),
         ),
         None => (Job::default_job(), "embedded default job".to_string()),
@@ -46,7 +47,11 @@ pub fn run(c: BuildCmd) -> CliResult {
         let meshes = tile.part_mm(part);
         for fmt in &job.output.formats {
             let name = format!("{}.{fmt}", part.name());
-            let bytes = encode_mesh(std::path::Path::new(&name), &meshes, &mesh_header(&tile, part))?;
+            let bytes = encode_mesh(
+                std::path::Path::new(&name),
+                &meshes,
+                &mesh_header(&tile, part),
+            )?;
             add(&mut out, name, bytes);
         }
         parts_json.push(stats_json(&tile, part, &meshes));

@@ -58,7 +58,9 @@ pub fn run(c: SweepCmd) -> CliResult {
     }
     for (name, v) in [("a-step", c.a_step), ("b-step", c.b_step)] {
         if !(v.is_finite() && (0.01..=1.0).contains(&v)) {
-            return Err(CliError::input(format!("{name} = {v} is out of range: allowed 0.01..=1")));
+            return Err(CliError::input(format!(
+                "{name} = {v} is out of range: allowed 0.01..=1"
+            )));
         }
     }
     let mut jobs = Vec::new();
@@ -103,8 +105,16 @@ pub fn run(c: SweepCmd) -> CliResult {
         .collect::<Result<_, CliError>>()?;
     println!(
         "{:<7} {:>6} {:>6} {:>8} {:>10} {:>9} {:>13} {:>13} {:>10} {:>10}",
-        "scheme", "smooth", "tiles", "success", "max pieces", "overlaps", "missing tabs",
-        "min hinge mm", "mean ms", "max ms"
+        "scheme",
+        "smooth",
+        "tiles",
+        "success",
+        "max pieces",
+        "overlaps",
+        "missing tabs",
+        "min hinge mm",
+        "mean ms",
+        "max ms"
     );
     let mut groups = Vec::new();
     for n in 0..=c.max_smooth {
@@ -120,13 +130,24 @@ pub fn run(c: SweepCmd) -> CliResult {
             let maxp = g.iter().map(|r| r.pieces).max().unwrap_or(0);
             let ov: usize = g.iter().map(|r| r.overlaps).sum();
             let mt: usize = g.iter().map(|r| r.missing_tabs).sum();
-            let hinge = g.iter().map(|r| r.min_hinge_mm).fold(f64::INFINITY, f64::min);
+            let hinge = g
+                .iter()
+                .map(|r| r.min_hinge_mm)
+                .fold(f64::INFINITY, f64::min);
             let mean = g.iter().map(|r| r.seconds).sum::<f64>() / g.len() as f64 * 1e3;
             let max = g.iter().map(|r| r.seconds).fold(0.0, f64::max) * 1e3;
             println!(
                 "{:<7} {:>6} {:>6} {:>7.1}% {:>10} {:>9} {:>13} {:>13.2} {:>10.2} {:>10.2}",
-                scheme.name(), n, g.len(), 100.0 * ok as f64 / g.len() as f64, maxp, ov, mt,
-                hinge, mean, max
+                scheme.name(),
+                n,
+                g.len(),
+                100.0 * ok as f64 / g.len() as f64,
+                maxp,
+                ov,
+                mt,
+                hinge,
+                mean,
+                max
             );
             groups.push(serde_json::json!({
                 "scheme": scheme.name(), "smooth": n, "tiles": g.len(), "success": ok,
@@ -139,8 +160,11 @@ pub fn run(c: SweepCmd) -> CliResult {
     println!("{summary}");
     if let Some(path) = &c.json {
         let all = serde_json::json!({ "summary": summary, "tiles": rows });
-        write_atomic(path, serde_json::to_string_pretty(&all).expect("json").as_bytes())
-            .map_err(CliError::failed)?;
+        write_atomic(
+            path,
+            serde_json::to_string_pretty(&all).expect("json").as_bytes(),
+        )
+        .map_err(CliError::failed)?;
     }
     Ok(0)
 }

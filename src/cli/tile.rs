@@ -60,7 +60,11 @@ pub fn mesh_header(tile: &Tile, part: Part) -> String {
 }
 
 /// Encodes meshes as OBJ or STL by the path's extension.
-pub fn encode_mesh(path: &std::path::Path, objects: &[(&str, Mesh)], header: &str) -> Result<Vec<u8>, CliError> {
+pub fn encode_mesh(
+    path: &std::path::Path,
+    objects: &[(&str, Mesh)],
+    header: &str,
+) -> Result<Vec<u8>, CliError> {
     match extension(path).as_str() {
         "obj" => {
             let refs: Vec<(&str, &Mesh)> = objects.iter().map(|(n, m)| (*n, m)).collect();
@@ -80,7 +84,9 @@ pub fn run(c: TileCmd) -> CliResult {
     let params = c.tile.params()?;
     let part = parse_part(&c.part)?;
     if c.output.is_none() && !c.stats {
-        return Err(CliError::input("nothing to do: give -o OUT.obj|OUT.stl and/or --stats"));
+        return Err(CliError::input(
+            "nothing to do: give -o OUT.obj|OUT.stl and/or --stats",
+        ));
     }
     let tile = Tile::new(&params).map_err(CliError::input)?;
     let meshes = tile.part_mm(part);
@@ -118,7 +124,10 @@ pub fn run_check(c: CheckCmd) -> CliResult {
         planarity_rel: c.planarity,
     });
     if c.json {
-        println!("{}", serde_json::to_string_pretty(&report).expect("report serialises"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report).expect("report serialises")
+        );
     } else {
         println!("{}", report.summary());
     }

@@ -101,10 +101,14 @@ pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliE
         return Ok(mesh);
     };
     validate_size("size", size).map_err(CliError::input)?;
-    let (lo, hi) = mesh.bounds().ok_or_else(|| CliError::input("the mesh has no vertices"))?;
+    let (lo, hi) = mesh
+        .bounds()
+        .ok_or_else(|| CliError::input("the mesh has no vertices"))?;
     let extent = (hi - lo).max_element();
     if extent.is_nan() || extent <= 0.0 {
-        return Err(CliError::input("the mesh has zero extent and cannot be scaled"));
+        return Err(CliError::input(
+            "the mesh has zero extent and cannot be scaled",
+        ));
     }
     Ok(mesh.scaled(size / extent))
 }
@@ -112,7 +116,10 @@ pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliE
 pub fn run(c: UnfoldCmd) -> CliResult {
     let opts = options(c.tabs, c.seed, c.restarts)?;
     let (mesh, title) = match &c.mesh {
-        Some(path) => (load_mesh(path, c.size)?, format!("net of {}", path.display())),
+        Some(path) => (
+            load_mesh(path, c.size)?,
+            format!("net of {}", path.display()),
+        ),
         None => {
             let targs = TileArgs {
                 a: c.a,
@@ -130,7 +137,15 @@ pub fn run(c: UnfoldCmd) -> CliResult {
             }
             let tile = Tile::new(&params).map_err(CliError::input)?;
             let mesh = tile.part_mm(part).remove(0).1;
-            (mesh, format!("net of the {} tile a={} b={}", part.name(), params.a, params.b))
+            (
+                mesh,
+                format!(
+                    "net of the {} tile a={} b={}",
+                    part.name(),
+                    params.a,
+                    params.b
+                ),
+            )
         }
     };
     let t0 = Instant::now();

@@ -399,6 +399,8 @@ pub struct Unfolding {
     pub net: Net,
     /// Input faces that were split into triangles.
     pub split_faces: Vec<usize>,
+    /// Vertices removed because they only split a straight edge ([`dissolve_collinear`]).
+    pub dissolved_vertices: usize,
     /// The strategy used.
     pub strategy: Strategy,
     /// Overlapping pairs (faces and tabs) found by the final check; 0 unless the search failed.
@@ -415,13 +417,34 @@ pub const PIECE_GAP_MM: f64 = 5.0;
 /// box and the pieces set side by side.
 pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldError> {
     let (planar, split_faces) = planarize(mesh, crate::tolerance::PLANARITY_REL);
+    let (planar, dissolved) = dissolve_collinear(&planar);
     let prep = Prepared::new(&planar)?;
-    let (fold, strategy) = match tile_net::unfold_tile(&prep) {
-        Some(l) => (l.fold, Strategy::Tile),
-        None => (greedy::search(&prep, opts).fold, Strategy::General),
+    let layouts = tile_net::unfold_tile(&prep);
+    let (mut net, tabs, strategy) = if layouts.is_empty() {
+        let fold = greedy::search(&prep, opts).fold;
+        let mut net = prep.net(&fold);
+        let tabs = tabs::add_tabs(&prep, &mut net, opts.tab_mm);
+        (net, tabs, Strategy::General)
+    } else {
+        // The best-ranked layout on which every glue tab fits (else the one missing fewest).
+        // Hinges may get shorter for the sake of the tabs, but not below the strong-hinge
+        // length (or the best layout's hinge, when even that is shorter).
+        let floor = layouts[0].min_hinge.min(tile_net::GOOD_HINGE_MM) - tile_net::HINGE_TIE_MM;
+        let mut best: Option<(Net, tabs::TabReport)> = None;
+        for l in layouts.iter().filter(|l| l.min_hinge >= floor) {
+            let mut net = prep.net(&l.fold);
+            let t = tabs::add_tabs(&prep, &mut net, opts.tab_mm);
+            let done = t.missing == 0;
+            if best.as_ref().is_none_or(|(_, b)| t.missing < b.missing) {
+                best = Some((net, t));
+            }
+            if done {
+                break;
+            }
+        }
+        let (net, t) = best.expect("at least one layout");
+        (net, t, Strategy::Tile)
     };
-    let mut net = prep.net(&fold);
-    let tabs = tabs::add_tabs(&prep, &mut net, opts.tab_mm);
     arrange(&mut net);
     let overlaps = prep.count_overlaps(&net);
     drop(prep);
@@ -429,6 +452,7 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
         mesh: planar,
         net,
         split_faces,
+        dissolved_vertices: dissolved,
         strategy,
         overlaps,
         tabs,
@@ -450,7 +474,11 @@ pub fn arrange(net: &mut Net) {
             let (w, h) = (hi.x - lo.x, hi.y - lo.y);
             let a = w * h;
             // Prefer landscape among equal areas.
-            let ang = if h > w { ang + std::f64::consts::FRAC_PI_2 } else { ang };
+            let ang = if h > w {
+                ang + std::f64::consts::FRAC_PI_2
+            } else {
+                ang
+            };
             if a < best.0 - 1e-9 {
                 best = (a, ang);
             }
@@ -464,4 +492,76 @@ pub fn arrange(net: &mut Net) {
         net.transform_piece(pid, |p| t.apply(p));
         x += hi.x - lo.x + PIECE_GAP_MM;
     }
+}
+
+/// Removes vertices that only sit on a straight edge between two faces: vertices with exactly
+/// two incident edges that are collinear (sine of the turn below
+/// [`crate::tolerance::COLLINEAR_SIN`]). Such a vertex splits one hinge into two collinear
+/// edges, so that folding one makes the other a slit with no room for a tab. Faces keep their
+/// order; unused vertices are dropped and the rest renumbered. Returns the mesh and the number
+/// of vertices removed.
+pub fn dissolve_collinear(mesh: &Mesh) -> (Mesh, usize) {
+    let topo = Topology::new(mesh);
+    let mut degree = vec![0usize; mesh.positions.len()];
+    let mut manifold = vec![true; mesh.positions.len()];
+    for e in &topo.edges {
+        for &v in &e.v {
+            degree[v] += 1;
+            manifold[v] &= e.is_manifold_consistent();
+        }
+    }
+    let straight = |f: &[usize], c: usize| -> bool {
+        let n = f.len();
+        let p = mesh.positions[f[c]];
+        let d0 = p - mesh.positions[f[(c + n - 1) % n]];
+        let d1 = mesh.positions[f[(c + 1) % n]] - p;
+        d0.dot(d1) > 0.0
+            && d0.cross(d1).length() <= crate::tolerance::COLLINEAR_SIN * d0.length() * d1.length()
+    };
+    let mut remove = vec![false; mesh.positions.len()];
+    for (f, loop_) in mesh.faces.iter().enumerate() {
+        let _ = f;
+        for c in 0..loop_.len() {
+            let v = loop_[c];
+            if degree[v] == 2 && manifold[v] && straight(loop_, c) {
+                remove[v] = true;
+            }
+        }
+    }
+    // Both faces around the vertex must see it as straight, and no face may drop below 3.
+    for loop_ in &mesh.faces {
+        for c in 0..loop_.len() {
+            if remove[loop_[c]] && !straight(loop_, c) {
+                remove[loop_[c]] = false;
+            }
+        }
+    }
+    let mut faces: Vec<Vec<usize>> = mesh
+        .faces
+        .iter()
+        .map(|l| l.iter().copied().filter(|&v| !remove[v]).collect())
+        .collect();
+    if faces.iter().any(|l| l.len() < 3) {
+        return (mesh.clone(), 0);
+    }
+    let mut map = vec![usize::MAX; mesh.positions.len()];
+    let mut positions = Vec::new();
+    for l in &mut faces {
+        for v in l.iter_mut() {
+            if map[*v] == usize::MAX {
+                map[*v] = positions.len();
+                positions.push(mesh.positions[*v]);
+            }
+            *v = map[*v];
+        }
+    }
+    let removed = remove.iter().filter(|&&r| r).count();
+    (
+        Mesh {
+            positions,
+            faces,
+            kinds: mesh.kinds.clone(),
+        },
+        removed,
+    )
 }

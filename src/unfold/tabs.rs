@@ -13,7 +13,20 @@ use crate::net::{Net, Tab};
 use glam::DVec2;
 
 /// Width factors tried in turn, on the preferred side then the partner side.
-pub const SHRINK: [f64; 5] = [1.0, 0.7, 0.5, 0.35, 0.25];
+pub const SHRINK: [f64; 7] = [1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.12];
+
+/// Parts of the edge a tab may stand on, as fractions (start, end) along the edge, tried in
+/// turn for every width: the whole edge first, then bases kept clear of a crowded end.
+pub const BASES: [(f64, f64); 8] = [
+    (0.0, 1.0),
+    (0.2, 1.0),
+    (0.0, 0.8),
+    (0.2, 0.8),
+    (0.35, 1.0),
+    (0.0, 0.65),
+    (0.5, 1.0),
+    (0.0, 0.5),
+];
 
 /// Tabs below this width (mm) are not worth cutting; an edge that allows no wider tab is left
 /// without one.
@@ -24,7 +37,7 @@ pub const MIN_TAB_MM: f64 = 0.5;
 pub struct TabReport {
     /// Tabs placed at full width.
     pub full: usize,
-    /// Tabs placed shrunk.
+    /// Tabs placed shrunk or on part of their edge.
     pub shrunk: usize,
     /// Cut edges left without a tab.
     pub missing: usize,
@@ -99,15 +112,23 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
         // Preferred side: the longer face side first is arbitrary; use the first use, which is
         // the lower face index, so the choice is deterministic.
         let mut placed = false;
-        'outer: for (k, &factor) in SHRINK.iter().enumerate() {
+        let tries = SHRINK
+            .iter()
+            .enumerate()
+            .flat_map(|(k, f)| BASES.iter().map(move |b| (k, *f, *b)));
+        'outer: for (k, factor, (s0, s1)) in tries {
             for &ci in s {
                 let c = &net.cuts[ci];
-                let Some(poly) = tab_polygon(c.a, c.b, tab_mm * factor) else {
+                let (a, b) = (c.a.lerp(c.b, s0), c.a.lerp(c.b, s1));
+                let Some(poly) = tab_polygon(a, b, tab_mm * factor) else {
                     continue;
                 };
                 let tris = polygon_tris(&poly);
                 let g = &grids[c.piece];
-                if tris.iter().any(|t| g.first_overlap(*t, |_| false).is_some()) {
+                if tris
+                    .iter()
+                    .any(|t| g.first_overlap(*t, |_| false).is_some())
+                {
                     continue;
                 }
                 let (piece, face) = (c.piece, c.face);
@@ -120,7 +141,7 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
                     face,
                     polygon: poly,
                 });
-                if k == 0 {
+                if k == 0 && (s0, s1) == (0.0, 1.0) {
                     report.full += 1;
                 } else {
                     report.shrunk += 1;

@@ -101,43 +101,71 @@ pub struct TileLayout {
     pub hull_area: f64,
     /// Number of interface sectors.
     pub sectors: usize,
+    /// Hinge corners where the sector continues through a folded spoke: the cut curve edge
+    /// there meets the body at the vertex's small angle defect, leaving little room for a tab.
+    pub crowded: usize,
+    /// The hinge edge of each sector (sorted mesh edge ids).
+    pub hinges: Vec<usize>,
 }
 
 impl TileLayout {
+    /// Ranking key, smaller is better: the weakest hinge (capped at [`GOOD_HINGE_MM`], in
+    /// [`HINGE_TIE_MM`] buckets, longer first), then crowded hinge corners (fewer first: glue
+    /// tabs need room there), then the weakest hinge itself, then the hull area.
+    fn key(&self) -> (i64, usize, i64, f64) {
+        let capped = self.min_hinge.min(GOOD_HINGE_MM);
+        (
+            -((capped / HINGE_TIE_MM).floor() as i64),
+            self.crowded,
+            -((self.min_hinge / HINGE_TIE_MM).floor() as i64),
+            self.hull_area,
+        )
+    }
+
     fn better_than(&self, other: &TileLayout) -> bool {
-        if (self.min_hinge - other.min_hinge).abs() > HINGE_TIE_MM {
-            self.min_hinge > other.min_hinge
-        } else {
-            self.hull_area < other.hull_area
-        }
+        self.key().partial_cmp(&other.key()) == Some(std::cmp::Ordering::Less)
     }
 }
 
-/// Runs the constructive strategy. `None` when the mesh is not a tile or no candidate is
-/// overlap-free (the caller then falls back to the general search).
-pub fn unfold_tile(prep: &Prepared) -> Option<TileLayout> {
-    let fan = Fan::of(prep)?;
+/// Hinges at least this long (mm) are strong enough; beyond it, room for glue tabs counts
+/// more than a longer hinge.
+pub const GOOD_HINGE_MM: f64 = 6.0;
+
+/// A hinge corner whose angle defect is below this (degrees) leaves too little room for a
+/// useful glue tab on the cut edge beside it.
+pub const CROWDED_DEFECT_DEG: f64 = 40.0;
+
+/// Runs the constructive strategy: every overlap-free layout found, best first (at most
+/// [`MAX_LAYOUTS`]). Empty when the mesh is not a tile or no candidate is overlap-free (the
+/// caller then falls back to the general search).
+pub fn unfold_tile(prep: &Prepared) -> Vec<TileLayout> {
+    let Some(fan) = Fan::of(prep) else {
+        return Vec::new();
+    };
     let mesh = prep.mesh;
     let body: Vec<usize> = (0..mesh.faces.len())
         .filter(|&f| matches!(mesh.kinds[f], FaceKind::Boundary(_)))
         .collect();
     let trees = body_trees(prep, &body);
-    let results: Vec<Option<TileLayout>> = trees
+    let results: Vec<Vec<TileLayout>> = trees
         .par_iter()
         .take(BODY_CANDIDATES)
         .map(|tree| {
             let ctx = BodyCtx::new(prep, &fan, tree);
-            (2..=4).find_map(|k| ctx.best_split(k))
+            (2..=4)
+                .map(|k| ctx.layouts(k))
+                .find(|v| !v.is_empty())
+                .unwrap_or_default()
         })
         .collect();
-    let mut best: Option<TileLayout> = None;
-    for l in results.into_iter().flatten() {
-        if best.as_ref().is_none_or(|b| l.better_than(b)) {
-            best = Some(l);
-        }
-    }
-    best
+    let mut all: Vec<TileLayout> = results.into_iter().flatten().collect();
+    prune(&mut all);
+    all
 }
+
+/// Layouts kept per tile, best first (the caller tries them in turn, e.g. until every glue
+/// tab fits).
+pub const MAX_LAYOUTS: usize = 64;
 
 /// A ranked body spanning tree.
 #[derive(Debug, Clone)]
@@ -208,6 +236,36 @@ fn body_trees(prep: &Prepared, body: &[usize]) -> Vec<BodyTree> {
     out.into_iter().map(|(t, _)| t).collect()
 }
 
+/// Vertices with a single cut edge and an angle defect below [`CROWDED_DEFECT_DEG`]: the two
+/// sides of that cut leave the vertex at the defect angle, too close for a glue tab (a zero
+/// defect makes the cut a slit).
+fn tight_leaves(prep: &Prepared, fold: &[bool], defects: &[f64]) -> usize {
+    let mut cuts = vec![0usize; prep.mesh.positions.len()];
+    for (id, e) in prep.topo.edges.iter().enumerate() {
+        if !fold[id] {
+            cuts[e.v[0]] += 1;
+            cuts[e.v[1]] += 1;
+        }
+    }
+    (0..cuts.len())
+        .filter(|&v| cuts[v] == 1 && defects[v] < CROWDED_DEFECT_DEG.to_radians())
+        .count()
+}
+
+/// Keeps the best [`MAX_LAYOUTS`] layouts, best first.
+/// Layouts with the same hinges differ only in where the sectors split; the best of them is
+/// kept, so that the list offers different hinge choices.
+fn prune(v: &mut Vec<TileLayout>) {
+    v.sort_by(|a, b| {
+        a.key()
+            .partial_cmp(&b.key())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let mut seen = std::collections::HashSet::new();
+    v.retain(|l| seen.insert(l.hinges.clone()));
+    v.truncate(MAX_LAYOUTS);
+}
+
 fn find(uf: &mut [usize], mut x: usize) -> usize {
     while uf[x] != x {
         x = uf[x];
@@ -267,6 +325,7 @@ fn overlapping(shapes: &[(usize, Vec<Tri>)], typical: f64) -> bool {
 #[derive(Debug, Clone)]
 struct Hung {
     attach_edge: usize,
+    crowded: usize,
     hinge: f64,
     tris: Vec<Tri>,
     points: Vec<DVec2>,
@@ -284,6 +343,7 @@ struct BodyCtx<'p, 'm> {
     grid: Grid,
     body_points: Vec<DVec2>,
     cache: std::cell::RefCell<HashMap<(usize, usize), Vec<Hung>>>,
+    defects: Vec<f64>,
 }
 
 impl<'p, 'm> BodyCtx<'p, 'm> {
@@ -312,7 +372,20 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
             grid,
             body_points,
             cache: Default::default(),
+            defects: prep.mesh.angle_defects(),
         }
+    }
+
+    /// Crowded corners of a hinge on curve edge `c` of fan face `f` (see
+    /// [`TileLayout::crowded`]): hinge endpoints where the arc continues through a folded
+    /// spoke and the angle defect, which is all the room a tab gets there, is below
+    /// [`CROWDED_DEFECT_DEG`].
+    fn crowded(&self, f: usize, c: usize, before: bool, after: bool) -> usize {
+        let loop_ = &self.prep.mesh.faces[f];
+        let k = loop_.len();
+        let tight = |v: usize| self.defects[v] < CROWDED_DEFECT_DEG.to_radians();
+        usize::from(before && c == 1 && tight(loop_[1]))
+            + usize::from(after && c + 2 == k && tight(loop_[k - 1]))
     }
 
     /// Overlap-free placements of the arc of `len` fan faces starting at `start`, best hinge
@@ -339,8 +412,19 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
             }
         }
         cands.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        // The longest curve edges, and the longest at each end of the arc (a hinge there
+        // leaves the arc's open side free for tabs).
+        let mut picks: Vec<(f64, usize, usize, usize)> =
+            cands.iter().take(ATTACH_CANDIDATES).copied().collect();
+        for end in [0, len - 1] {
+            if let Some(x) = cands.iter().find(|x| x.1 == end)
+                && !picks.contains(x)
+            {
+                picks.push(*x);
+            }
+        }
         let mut out = Vec::new();
-        for &(hinge, pos, c, b) in cands.iter().take(ATTACH_CANDIDATES) {
+        for &(hinge, pos, c, b) in &picks {
             let f = arc[pos];
             let e = prep.topo.face_edges[f][c];
             let pb = &self.placed[&b];
@@ -381,6 +465,7 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
             }
             out.push(Hung {
                 attach_edge: e,
+                crowded: self.crowded(f, c, pos > 0, pos + 1 < len),
                 hinge,
                 tris,
                 points,
@@ -393,11 +478,11 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         out
     }
 
-    /// Best layout with the interface cut into `k` sectors.
-    fn best_split(&self, k: usize) -> Option<TileLayout> {
+    /// The best layouts with the interface cut into `k` sectors (at most [`MAX_LAYOUTS`]).
+    fn layouts(&self, k: usize) -> Vec<TileLayout> {
         let m = self.fan.faces.len();
         if m < k {
-            return None;
+            return Vec::new();
         }
         let max_sector = MAX_SECTOR_DEG.to_radians();
         // Candidate cut positions: the sector starting after spoke i starts at face i + 1.
@@ -405,7 +490,7 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         let starts: Vec<usize> = (0..m).step_by(step).collect();
         let arc_angle =
             |s: usize, len: usize| -> f64 { (0..len).map(|i| self.fan.angles[(s + i) % m]).sum() };
-        let mut best: Option<TileLayout> = None;
+        let mut found: Vec<TileLayout> = Vec::new();
         let mut cuts = vec![0usize; k];
         self.splits(&starts, 0, 0, &mut cuts, &mut |cuts| {
             // Sectors between consecutive cut starts.
@@ -424,13 +509,14 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
                 return;
             }
             self.combine(&options, 0, &mut Vec::new(), &mut |chosen| {
-                let layout = self.layout(&arcs, chosen);
-                if best.as_ref().is_none_or(|b| layout.better_than(b)) {
-                    best = Some(layout);
+                found.push(self.layout(&arcs, chosen));
+                if found.len() > 4 * MAX_LAYOUTS {
+                    prune(&mut found);
                 }
             });
         });
-        best
+        prune(&mut found);
+        found
     }
 
     /// Enumerates increasing k-tuples of start positions (the first below the second start).
@@ -487,9 +573,13 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         let m = self.fan.faces.len();
         let mut fold = self.tree.fold.clone();
         let mut min_hinge = self.tree.min_hinge;
+        let mut crowded = 0;
+        let mut hinges = Vec::with_capacity(arcs.len());
         let mut pts = self.body_points.clone();
         for (&(s, len), h) in arcs.iter().zip(chosen) {
             fold[h.attach_edge] = true;
+            crowded += h.crowded;
+            hinges.push(h.attach_edge);
             min_hinge = min_hinge.min(h.hinge);
             // Spokes inside the arc fold.
             for i in 0..len - 1 {
@@ -502,11 +592,17 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
             pts.extend(h.points.iter().copied());
         }
         let hull_area = geom2::signed_area2(&geom2::convex_hull(&pts)) / 2.0;
+        let crowded = crowded + tight_leaves(self.prep, &fold, &self.defects);
         TileLayout {
             fold,
             min_hinge,
             hull_area,
             sectors: arcs.len(),
+            crowded,
+            hinges: {
+                hinges.sort_unstable();
+                hinges
+            },
         }
     }
 }
