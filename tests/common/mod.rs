@@ -7,6 +7,8 @@
 //! - [`tile`]: a unit-cell tile at the default size from (a, b, scheme, rounds).
 #![allow(dead_code)] // each test file uses its own subset
 
+pub mod net_check;
+
 use glam::DVec3;
 use wovenfold::mesh::Mesh;
 use wovenfold::{Scheme, Smoothing, Tile, TileParams};

@@ -1,0 +1,144 @@
+//! The unfolder's nets checked by independent routines (tests/common/net_check.rs): isometry,
+//! spanning forest, folding back to 3D, overlaps by polygon clipping, cut pairing, tabs and the
+//! saddle rule; on tiles across parameters and on the shared real meshes.
+
+mod common;
+
+use common::net_check::*;
+use std::path::Path;
+use wovenfold::mesh::obj::read_obj;
+use wovenfold::unfold::{self, Strategy, UnfoldOptions, Unfolding};
+use wovenfold::{Scheme, Smoothing, Tile, TileParams};
+
+/// Largest intersection area (mm^2) the clipping check accepts between two shapes: contact is
+/// judged with a 1e-6 mm depth tolerance (unfold::overlap::OVERLAP_EPS_MM), so a touching pair
+/// may share a sliver up to that deep along an edge of up to 100 mm, and i_overlay snaps to a
+/// grid of about 5e-7 mm. Anything larger is a real overlap.
+const MAX_SLIVER_MM2: f64 = 1e-4;
+
+/// Shared meshes are scaled so that their largest side is this long (mm).
+const MESH_SIZE_MM: f64 = 150.0;
+
+fn check_all(u: &Unfolding, what: &str) {
+    assert_isometric(&u.mesh, &u.net, 1e-9);
+    assert_forest(&u.mesh, &u.net);
+    assert_saddle_rule(&u.mesh, &u.net);
+    let missing = assert_cuts(&u.mesh, &u.net);
+    assert_eq!(missing, u.tabs.missing, "{what}: missing tabs reported");
+    let area = max_overlap_area(&u.net);
+    assert!(area < MAX_SLIVER_MM2, "{what}: overlap area {area:e} mm^2");
+    assert_eq!(u.overlaps, 0, "{what}: overlaps");
+    let err = fold_back_error(&u.mesh, &u.net);
+    assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
+}
+
+fn tile_unfolding(a: f64, b: f64, scheme: Scheme, n: u32) -> Unfolding {
+    let p = TileParams::new(a, b, Smoothing::new(scheme, n).unwrap(), 50.0).unwrap();
+    let t = Tile::new(&p).unwrap();
+    unfold::unfold(&t.scaled(), &UnfoldOptions::default()).unwrap()
+}
+
+#[test]
+fn tiles_unfold_into_one_checked_piece() {
+    for &(a, b) in &[(0.5, 0.0), (0.5, 0.5), (0.8, 0.5), (1.0, 0.0), (1.0, 1.0), (0.75, 0.25), (0.6, 1.0)] {
+        for &(scheme, n) in &[
+            (Scheme::Corner, 0),
+            (Scheme::Corner, 1),
+            (Scheme::Vertex, 1),
+            (Scheme::Limit, 1),
+            (Scheme::Vertex, 2),
+            (Scheme::Limit, 2),
+        ] {
+            let what = format!("a={a} b={b} {scheme} x{n}");
+            let u = tile_unfolding(a, b, scheme, n);
+            assert_eq!(u.strategy, Strategy::Tile, "{what}");
+            assert_eq!(u.net.pieces.len(), 1, "{what}");
+            check_all(&u, &what);
+            let hinge = u.net.min_hinge().unwrap();
+            assert!(hinge >= 3.0, "{what}: weakest hinge {hinge} mm");
+        }
+    }
+}
+
+#[test]
+fn default_tile_net_has_all_tabs() {
+    let u = tile_unfolding(0.8, 0.5, Scheme::Limit, 0);
+    check_all(&u, "default");
+    assert_eq!(u.tabs.missing, 0);
+    // 13 faces, one piece: 12 folds; every other edge is cut and has one tab.
+    assert_eq!(u.net.folds.len(), u.mesh.faces.len() - 1);
+    let cut_edges = u.net.cuts.len() / 2;
+    assert_eq!(u.tabs.full + u.tabs.shrunk, cut_edges);
+}
+
+#[test]
+fn same_seed_same_net() {
+    let m = read_obj(Path::new("../shared/meshes/icosphere2.obj")).unwrap();
+    let m = m.scaled(MESH_SIZE_MM / 2.0);
+    let a = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    let b = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    assert_eq!(a.net.to_json(), b.net.to_json());
+}
+
+fn mesh(name: &str) -> wovenfold::Mesh {
+    let m = read_obj(Path::new(&format!("../shared/meshes/{name}.obj"))).unwrap();
+    let (lo, hi) = m.bounds().unwrap();
+    m.scaled(MESH_SIZE_MM / (hi - lo).max_element())
+}
+
+/// Piece counts of the baseline unfolder (SOURCES.md): ours must not be worse.
+#[test]
+fn shared_meshes_beat_the_baseline() {
+    for (name, baseline) in [
+        ("cube", 1),
+        ("icosphere1", 1),
+        ("icosphere2", 1),
+        ("spot_control_mesh", 16),
+        ("fuze", 15),
+        ("spot_quadrangulated", 66),
+    ] {
+        let u = unfold::unfold(&mesh(name), &UnfoldOptions::default()).unwrap();
+        assert_eq!(u.strategy, Strategy::General);
+        assert!(u.net.pieces.len() <= baseline, "{name}: {} pieces", u.net.pieces.len());
+        check_all(&u, name);
+    }
+}
+
+#[test]
+fn json_round_trip() {
+    let u = tile_unfolding(0.8, 0.5, Scheme::Limit, 1);
+    let text = u.net.to_json();
+    let back = wovenfold::net::Net::from_json(&text).unwrap();
+    assert_eq!(back, u.net);
+    assert!(wovenfold::net::Net::from_json("{}").is_err());
+}
+
+#[test]
+fn bad_meshes_are_errors_not_panics() {
+    use wovenfold::mesh::obj::read_obj_str;
+    // Empty mesh.
+    assert!(unfold::unfold(&wovenfold::Mesh::default(), &UnfoldOptions::default()).is_err());
+    // A degenerate face.
+    let m = read_obj_str("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n").unwrap();
+    assert!(unfold::unfold(&m, &UnfoldOptions::default()).is_err());
+    // NaN coordinates (built directly; the OBJ reader rejects them itself).
+    let mut m = read_obj_str("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    m.positions[0].x = f64::NAN;
+    assert!(unfold::unfold(&m, &UnfoldOptions::default()).is_err());
+    // An open mesh (a cube without its top) still unfolds, with every face.
+    let open = read_obj_str(
+        "v 0 0 0\nv 10 0 0\nv 10 10 0\nv 0 10 0\nv 0 0 10\nv 10 0 10\nv 10 10 10\nv 0 10 10\n\
+         f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n",
+    )
+    .unwrap();
+    let u = unfold::unfold(&open, &UnfoldOptions::default()).unwrap();
+    assert_eq!(u.net.pieces.iter().map(|p| p.faces.len()).sum::<usize>(), 5);
+    check_all(&u, "open box");
+    // A non-manifold mesh (two faces glued to one edge of a third) unfolds too.
+    let nm = read_obj_str(
+        "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 -10 0\nv 0 0 10\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
+    )
+    .unwrap();
+    let u = unfold::unfold(&nm, &UnfoldOptions::default()).unwrap();
+    assert_eq!(u.net.pieces.iter().map(|p| p.faces.len()).sum::<usize>(), 3);
+}
