@@ -266,7 +266,10 @@ impl Job {
             e
         })?;
         TileParams::new(t.a, t.b, smoothing, t.size_mm).map_err(|mut e| {
-            e.name = format!("tile.{}", if e.name == "size" { "size_mm" } else { &e.name });
+            e.name = format!(
+                "tile.{}",
+                if e.name == "size" { "size_mm" } else { &e.name }
+            );
             e
         })
     }
@@ -317,11 +320,45 @@ mod tests {
     fn bad_values_are_named() {
         let e = Job::parse("[tile]\na = 1.5\n").unwrap_err().to_string();
         assert!(e.contains("tile.a") && e.contains("1.5"), "{e}");
-        let e = Job::parse("[tile]\nsize_mm = -1\n").unwrap_err().to_string();
+        let e = Job::parse("[tile]\nsize_mm = -1\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("tile.size_mm"), "{e}");
-        let e = Job::parse("[output]\nparts = [\"both\"]\n").unwrap_err().to_string();
+        let e = Job::parse("[output]\nparts = [\"both\"]\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("both"), "{e}");
         let e = Job::parse("[tile]\nsmooth = 9\n").unwrap_err().to_string();
         assert!(e.contains("tile.smooth"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod fuzz {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 512, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Arbitrary text never panics the job parser.
+        #[test]
+        fn arbitrary_text_never_panics(s in "\\PC{0,200}") {
+            let _ = Job::parse(&s);
+        }
+
+        /// Job-like text with random keys and values never panics and errors name something.
+        #[test]
+        fn job_like_text_never_panics(
+            section in prop::sample::select(vec!["tile", "net", "sheets", "output", "weave", ""]),
+            key in "[a-z_]{1,10}",
+            value in prop::sample::select(vec!["1", "-1", "0.5", "1e308", "nan", "inf", "\"x\"", "[]", "true", "{}"]),
+        ) {
+            let text = format!("[{section}]\n{key} = {value}\n");
+            if let Err(e) = Job::parse(&text) {
+                prop_assert!(!e.to_string().is_empty());
+                prop_assert!(!e.to_string().contains('\n'));
+            }
+        }
     }
 }

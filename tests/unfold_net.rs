@@ -40,7 +40,15 @@ fn tile_unfolding(a: f64, b: f64, scheme: Scheme, n: u32) -> Unfolding {
 
 #[test]
 fn tiles_unfold_into_one_checked_piece() {
-    for &(a, b) in &[(0.5, 0.0), (0.5, 0.5), (0.8, 0.5), (1.0, 0.0), (1.0, 1.0), (0.75, 0.25), (0.6, 1.0)] {
+    for &(a, b) in &[
+        (0.5, 0.0),
+        (0.5, 0.5),
+        (0.8, 0.5),
+        (1.0, 0.0),
+        (1.0, 1.0),
+        (0.75, 0.25),
+        (0.6, 1.0),
+    ] {
         for &(scheme, n) in &[
             (Scheme::Corner, 0),
             (Scheme::Corner, 1),
@@ -99,7 +107,11 @@ fn shared_meshes_beat_the_baseline() {
     ] {
         let u = unfold::unfold(&mesh(name), &UnfoldOptions::default()).unwrap();
         assert_eq!(u.strategy, Strategy::General);
-        assert!(u.net.pieces.len() <= baseline, "{name}: {} pieces", u.net.pieces.len());
+        assert!(
+            u.net.pieces.len() <= baseline,
+            "{name}: {} pieces",
+            u.net.pieces.len()
+        );
         check_all(&u, name);
     }
 }

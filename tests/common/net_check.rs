@@ -22,25 +22,38 @@ pub fn assert_isometric(mesh: &Mesh, net: &Net, rel: f64) {
             let p2 = &f.polygon;
             assert_eq!(p2.len(), p3.len(), "face {} vertex count", f.face);
             let n = p3.len();
-            let scale = (0..n).map(|i| p3[i].distance(p3[(i + 1) % n])).fold(0.0, f64::max);
+            let scale = (0..n)
+                .map(|i| p3[i].distance(p3[(i + 1) % n]))
+                .fold(0.0, f64::max);
             for i in 0..n {
                 let (j, k) = ((i + 1) % n, (i + n - 1) % n);
                 let l3 = p3[i].distance(p3[j]);
                 let l2 = p2[i].distance(p2[j]);
-                assert!((l3 - l2).abs() <= rel * scale, "face {} edge {i}: {l3} vs {l2}", f.face);
+                assert!(
+                    (l3 - l2).abs() <= rel * scale,
+                    "face {} edge {i}: {l3} vs {l2}",
+                    f.face
+                );
                 // atan2 forms: exact near 0 and pi, unlike acos.
                 let (u3, v3) = (p3[k] - p3[i], p3[j] - p3[i]);
                 let a3 = u3.cross(v3).length().atan2(u3.dot(v3));
                 let (u2, v2) = (p2[k] - p2[i], p2[j] - p2[i]);
                 let a2 = u2.perp_dot(v2).abs().atan2(u2.dot(v2));
-                assert!((a3 - a2).abs() <= rel * std::f64::consts::PI, "face {} angle {i}", f.face);
+                assert!(
+                    (a3 - a2).abs() <= rel * std::f64::consts::PI,
+                    "face {} angle {i}",
+                    f.face
+                );
             }
             // Seen from the outside: counter-clockwise in the net.
             let area2: f64 = (0..n).map(|i| p2[i].perp_dot(p2[(i + 1) % n])).sum();
             assert!(area2 > 0.0, "face {} is mirrored in the net", f.face);
         }
     }
-    assert!(seen.iter().all(|&s| s), "some faces are missing from the net");
+    assert!(
+        seen.iter().all(|&s| s),
+        "some faces are missing from the net"
+    );
 }
 
 /// Folds join faces that share the edge in 3D; within each piece they form a spanning tree.
@@ -63,7 +76,11 @@ pub fn assert_forest(mesh: &Mesh, net: &Net) {
         let e = &topo.edges[f.edge];
         let faces: HashSet<usize> = e.uses.iter().map(|u| u.face).collect();
         assert_eq!(e.uses.len(), 2, "fold {} is not a manifold edge", f.edge);
-        assert!(faces.contains(&f.faces[0]) && faces.contains(&f.faces[1]), "fold {} faces", f.edge);
+        assert!(
+            faces.contains(&f.faces[0]) && faces.contains(&f.faces[1]),
+            "fold {} faces",
+            f.edge
+        );
         assert_eq!(piece_of[&f.faces[0]], f.piece);
         assert_eq!(piece_of[&f.faces[1]], f.piece);
         let (a, b) = (find(&mut parent, f.faces[0]), find(&mut parent, f.faces[1]));
@@ -75,7 +92,12 @@ pub fn assert_forest(mesh: &Mesh, net: &Net) {
     for p in &net.pieces {
         let r = find(&mut parent, p.faces[0].face);
         for f in &p.faces {
-            assert_eq!(find(&mut parent, f.face), r, "piece {} is not connected", p.id);
+            assert_eq!(
+                find(&mut parent, f.face),
+                r,
+                "piece {} is not connected",
+                p.id
+            );
         }
     }
 }
@@ -176,16 +198,32 @@ pub fn fold_back_error(mesh: &Mesh, net: &Net) -> f64 {
         maps.insert(root, std::rc::Rc::new(Box::new(root_map)));
         let mut queue = vec![root];
         while let Some(f) = queue.pop() {
-            for fold in net.folds.iter().filter(|x| x.piece == p.id && x.faces.contains(&f)) {
-                let g = if fold.faces[0] == f { fold.faces[1] } else { fold.faces[0] };
+            for fold in net
+                .folds
+                .iter()
+                .filter(|x| x.piece == p.id && x.faces.contains(&f))
+            {
+                let g = if fold.faces[0] == f {
+                    fold.faces[1]
+                } else {
+                    fold.faces[0]
+                };
                 if maps.contains_key(&g) {
                     continue;
                 }
                 // Axis with the parent on its left: the fold's a -> b follows faces[0]'s loop.
-                let (a, b) = if fold.faces[0] == f { (fold.a, fold.b) } else { (fold.b, fold.a) };
+                let (a, b) = if fold.faces[0] == f {
+                    (fold.a, fold.b)
+                } else {
+                    (fold.b, fold.a)
+                };
                 let axis = (b - a).normalize().extend(0.0);
                 let phi = fold.angle_deg.to_radians()
-                    * if fold.kind == FoldKind::Mountain { 1.0 } else { -1.0 };
+                    * if fold.kind == FoldKind::Mountain {
+                        1.0
+                    } else {
+                        -1.0
+                    };
                 let rot = DMat3::from_axis_angle(axis, phi);
                 let a3 = a.extend(0.0);
                 let parent = maps[&f].clone();
@@ -222,7 +260,12 @@ pub fn assert_saddle_rule(mesh: &Mesh, net: &Net) {
     for (v, &s) in sums.iter().enumerate() {
         if s > std::f64::consts::TAU + 1e-9 {
             let need = (s / std::f64::consts::TAU - 1e-9).ceil() as usize;
-            assert!(cuts[v] >= need, "saddle vertex {v} (sum {:.3} deg) has {} cuts, needs {need}", s.to_degrees(), cuts[v]);
+            assert!(
+                cuts[v] >= need,
+                "saddle vertex {v} (sum {:.3} deg) has {} cuts, needs {need}",
+                s.to_degrees(),
+                cuts[v]
+            );
         }
     }
 }
