@@ -121,10 +121,6 @@ impl TileLayout {
             self.hull_area,
         )
     }
-
-    fn better_than(&self, other: &TileLayout) -> bool {
-        self.key().partial_cmp(&other.key()) == Some(std::cmp::Ordering::Less)
-    }
 }
 
 /// Hinges at least this long (mm) are strong enough; beyond it, room for glue tabs counts
@@ -417,10 +413,10 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         let mut picks: Vec<(f64, usize, usize, usize)> =
             cands.iter().take(ATTACH_CANDIDATES).copied().collect();
         for end in [0, len - 1] {
-            if let Some(x) = cands.iter().find(|x| x.1 == end)
-                && !picks.contains(x)
-            {
-                picks.push(*x);
+            for x in cands.iter().filter(|x| x.1 == end) {
+                if !picks.contains(x) {
+                    picks.push(*x);
+                }
             }
         }
         let mut out = Vec::new();
@@ -486,8 +482,22 @@ impl<'p, 'm> BodyCtx<'p, 'm> {
         }
         let max_sector = MAX_SECTOR_DEG.to_radians();
         // Candidate cut positions: the sector starting after spoke i starts at face i + 1.
+        // Also every arc that starts or ends at a fan face touching a vertex with a large angle
+        // defect (edge points, cube corners): a hinge beside such a vertex leaves tab room.
         let step = m.div_ceil(MAX_SPOKES).max(1);
-        let starts: Vec<usize> = (0..m).step_by(step).collect();
+        let mut starts: Vec<usize> = (0..m).step_by(step).collect();
+        let roomy = CROWDED_DEFECT_DEG.to_radians();
+        for (j, &f) in self.fan.faces.iter().enumerate() {
+            if self.prep.mesh.faces[f][1..]
+                .iter()
+                .any(|&v| self.defects[v] >= roomy)
+            {
+                starts.push(j);
+                starts.push((j + 1) % m);
+            }
+        }
+        starts.sort_unstable();
+        starts.dedup();
         let arc_angle =
             |s: usize, len: usize| -> f64 { (0..len).map(|i| self.fan.angles[(s + i) % m]).sum() };
         let mut found: Vec<TileLayout> = Vec::new();
