@@ -57,6 +57,8 @@ pub fn run(c: BuildCmd) -> CliResult {
         parts_json.push(stats_json(&tile, part, &meshes));
     }
     let mut net_json = serde_json::Value::Null;
+    let mut sheets_json = serde_json::Value::Null;
+    let mut files_made: Vec<String> = Vec::new();
     if job.net.enabled {
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
         let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(CliError::input)?;
@@ -79,6 +81,28 @@ pub fn run(c: BuildCmd) -> CliResult {
             wovenfold::preview::net_svg(&u.net, &title).into_bytes(),
         );
         net_json = super::unfold::summary_json(&u, None);
+        if job.sheets.enabled {
+            let p = &params;
+            let req = wovenfold::sheets::kit::SheetsRequest {
+                nets: vec![("tile".into(), u.net.clone(), job.sheets.copies)],
+                material: job.sheets.material.clone(),
+                sheet: job.sheets.sheet.clone(),
+                profile: job.sheets.profile.clone(),
+                catalogues: Vec::new(),
+                title: format!("wovenfold tile a={} b={}", p.a, p.b),
+                params_text: vec![
+                    format!(
+                        "a={} b={} {} x{} cell {} mm",
+                        p.a, p.b, p.smoothing.scheme, p.smoothing.rounds, p.size_mm
+                    ),
+                    format!("copies {} ({})", job.sheets.copies, job.sheets.material),
+                ],
+                pdf: job.sheets.pdf,
+            };
+            let files = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
+            files_made.extend(super::sheets::add_files(&mut out, &c.out, &files));
+            sheets_json = wovenfold::sheets::kit::report_json(&files);
+        }
     }
     let summary = serde_json::json!({
         "job": source,
@@ -89,7 +113,8 @@ pub fn run(c: BuildCmd) -> CliResult {
         },
         "parts": parts_json,
         "net": net_json,
-        "files": files,
+        "sheets": sheets_json,
+        "files": files.iter().chain(files_made.iter()).collect::<Vec<_>>(),
     });
     let text = serde_json::to_string_pretty(&summary).expect("summary serialises") + "\n";
     out.add(c.out.join("summary.json"), text);

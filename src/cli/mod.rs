@@ -1,6 +1,7 @@
 //! Command definitions (clap derive) and dispatch.
 
 mod build;
+mod sheets;
 mod sweep;
 mod tile;
 mod unfold;
@@ -55,6 +56,8 @@ pub enum Command {
     Unfold(unfold::UnfoldCmd),
     /// Unfold a grid of tiles and report success, pieces, overlaps, hinges and time.
     Sweep(sweep::SweepCmd),
+    /// Lay a net out on laser-cut SVG sheets and a true-scale PDF.
+    Sheets(sheets::SheetsCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -111,5 +114,6 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Check(c) => tile::run_check(c),
         Command::Unfold(c) => unfold::run(c),
         Command::Sweep(c) => sweep::run(c),
+        Command::Sheets(c) => sheets::run(c),
     }
 }

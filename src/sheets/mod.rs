@@ -8,10 +8,12 @@
 //! - [`compose`]: nets + nesting + material + profile -> drawings (fold dashes, tabs, labels,
 //!   reference bar, legend).
 //! - [`svg`] and [`pdf`]: writers.
+//! - [`kit`]: the whole stage, names in, rendered files out.
 
 pub mod compose;
 pub mod drawing;
 pub mod kerf;
+pub mod kit;
 pub mod material;
 pub mod nest;
 pub mod pdf;

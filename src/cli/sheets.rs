@@ -1,0 +1,122 @@
+//! `wovenfold sheets`: a net (JSON) to laser-cut SVG sheets and a true-scale PDF.
+
+use super::{CliError, CliResult, read_text};
+use clap::Args;
+use std::path::{Path, PathBuf};
+use wovenfold::net::Net;
+use wovenfold::output::OutputSet;
+use wovenfold::sheets::kit::{self, SheetFiles, SheetsRequest};
+use wovenfold::sheets::material::Catalogue;
+
+#[derive(Debug, Args)]
+pub struct SheetsCmd {
+    /// The net (JSON, from `wovenfold unfold`). Not needed with --list.
+    pub net: Option<PathBuf>,
+    /// Material name or a material TOML file.
+    #[arg(long, default_value = "cardstock-300gsm")]
+    pub material: String,
+    /// Sheet: A4, Letter, A3, bed-600x400, bed-300x200, ... or WxH in mm.
+    #[arg(long, default_value = "A4")]
+    pub sheet: String,
+    /// Copies of the net.
+    #[arg(long, default_value_t = 1)]
+    pub copies: usize,
+    /// Colour profile: boxes, bureau, print, ...
+    #[arg(long, default_value = "boxes")]
+    pub profile: String,
+    /// Extra catalogue files (materials, sheets, profiles) over the built-in templates.
+    #[arg(long = "catalogue")]
+    pub catalogues: Vec<PathBuf>,
+    /// Do not write the PDF.
+    #[arg(long)]
+    pub no_pdf: bool,
+    /// List the available materials, sheets and profiles and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// Output directory (sheet-01.svg ..., sheets.pdf).
+    #[arg(short = 'o', long, default_value = "sheets")]
+    pub out: PathBuf,
+}
+
+/// Adds the rendered sheets to an output set under `dir`; returns the file names.
+pub fn add_files(out: &mut OutputSet, dir: &Path, files: &SheetFiles) -> Vec<String> {
+    let mut names = Vec::new();
+    for (i, svg) in files.svgs.iter().enumerate() {
+        let name = format!("sheet-{:02}.svg", i + 1);
+        out.add(dir.join(&name), svg.clone());
+        names.push(name);
+    }
+    if let Some(pdf) = &files.pdf {
+        out.add(dir.join("sheets.pdf"), pdf.clone());
+        names.push("sheets.pdf".into());
+    }
+    names
+}
+
+/// Validated copy count.
+pub fn check_copies(copies: usize) -> Result<(), CliError> {
+    if copies == 0 || copies > wovenfold::job::MAX_COPIES {
+        return Err(CliError::input(format!(
+            "copies = {copies} is out of range: allowed 1..={}",
+            wovenfold::job::MAX_COPIES
+        )));
+    }
+    Ok(())
+}
+
+fn list(catalogues: &[PathBuf]) -> CliResult {
+    let mut cat = Catalogue::builtin();
+    for f in catalogues {
+        cat.merge_file(f).map_err(CliError::input)?;
+    }
+    println!("materials:");
+    for (n, m) in &cat.materials {
+        println!(
+            "  {n:<22} kerf {} mm, {} folds, tabs {} mm",
+            m.kerf_mm,
+            m.fold.name(),
+            m.tab_mm
+        );
+    }
+    println!("sheets:");
+    for (n, s) in &cat.sheets {
+        println!("  {n:<22} {} x {} mm, margin {} mm", s.width_mm, s.height_mm, s.margin_mm);
+    }
+    println!("profiles:");
+    for (n, p) in &cat.profiles {
+        println!("  {n:<22} {}", p.description);
+    }
+    Ok(0)
+}
+
+pub fn run(c: SheetsCmd) -> CliResult {
+    if c.list {
+        return list(&c.catalogues);
+    }
+    check_copies(c.copies)?;
+    let Some(path) = &c.net else {
+        return Err(CliError::input("give the net JSON file (or --list)"));
+    };
+    let net = Net::from_json(&read_text(path)?)
+        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "net".into());
+    let req = SheetsRequest {
+        nets: vec![(stem.clone(), net, c.copies)],
+        material: c.material.clone(),
+        sheet: c.sheet.clone(),
+        profile: c.profile.clone(),
+        catalogues: c.catalogues.clone(),
+        title: format!("wovenfold: {stem}"),
+        params_text: vec![format!("net {}", path.display()), format!("copies {}", c.copies)],
+        pdf: !c.no_pdf,
+    };
+    let files = kit::make_sheets(&req).map_err(CliError::input)?;
+    let mut out = OutputSet::new();
+    add_files(&mut out, &c.out, &files);
+    out.commit().map_err(CliError::failed)?;
+    println!("{}", kit::report_json(&files));
+    Ok(0)
+}
