@@ -223,12 +223,6 @@ impl<'m> Prepared<'m> {
     pub fn net(&self, fold: &[bool]) -> Net {
         let mut net = Net::empty(self.mesh.faces.len());
         let pieces = self.place(fold);
-        let mut poly_of: Vec<Option<(usize, Vec<DVec2>)>> = vec![None; self.mesh.faces.len()];
-        for (pid, piece) in pieces.iter().enumerate() {
-            for (f, poly) in piece {
-                poly_of[*f] = Some((pid, poly.clone()));
-            }
-        }
         let mut labels: Vec<usize> = vec![0; self.topo.edges.len()];
         let mut next_label = 1;
         for (pid, piece) in pieces.into_iter().enumerate() {
