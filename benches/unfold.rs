@@ -23,7 +23,14 @@ fn tiles(c: &mut Criterion) {
 fn meshes(c: &mut Criterion) {
     let mut g = c.benchmark_group("unfold_mesh");
     g.sample_size(10);
-    for name in ["cube", "icosphere1", "icosphere2", "spot_control_mesh", "fuze", "spot_quadrangulated"] {
+    for name in [
+        "cube",
+        "icosphere1",
+        "icosphere2",
+        "spot_control_mesh",
+        "fuze",
+        "spot_quadrangulated",
+    ] {
         let m = read_obj(Path::new(&format!("../shared/meshes/{name}.obj"))).unwrap();
         let (lo, hi) = m.bounds().unwrap();
         let m = m.scaled(150.0 / (hi - lo).max_element());

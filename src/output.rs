@@ -126,6 +126,9 @@ mod tests {
         set.add(dir.path().join("x/a.txt"), "a");
         set.add(dir.path().join("b.txt"), "b");
         assert_eq!(set.commit().unwrap().len(), 2);
-        assert_eq!(std::fs::read_to_string(dir.path().join("x/a.txt")).unwrap(), "a");
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("x/a.txt")).unwrap(),
+            "a"
+        );
     }
 }

@@ -80,7 +80,10 @@ fn list(catalogues: &[PathBuf]) -> CliResult {
     }
     println!("sheets:");
     for (n, s) in &cat.sheets {
-        println!("  {n:<22} {} x {} mm, margin {} mm", s.width_mm, s.height_mm, s.margin_mm);
+        println!(
+            "  {n:<22} {} x {} mm, margin {} mm",
+            s.width_mm, s.height_mm, s.margin_mm
+        );
     }
     println!("profiles:");
     for (n, p) in &cat.profiles {
@@ -110,7 +113,10 @@ pub fn run(c: SheetsCmd) -> CliResult {
         profile: c.profile.clone(),
         catalogues: c.catalogues.clone(),
         title: format!("wovenfold: {stem}"),
-        params_text: vec![format!("net {}", path.display()), format!("copies {}", c.copies)],
+        params_text: vec![
+            format!("net {}", path.display()),
+            format!("copies {}", c.copies),
+        ],
         pdf: !c.no_pdf,
     };
     let files = kit::make_sheets(&req).map_err(CliError::input)?;

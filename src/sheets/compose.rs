@@ -1,1 +1,591 @@
-//! (in progress)
+//! Composition: nets, material, sheet and colour profile in; one [`Drawing`] per sheet and a
+//! report out.
+//!
+//! Every copy of every piece becomes a part whose outline is the kerf-compensated union of its
+//! faces and tabs ([`super::kerf`]); [`nest::nest`] packs the parts (free rotation on). Per part:
+//!
+//! - outer cut: the compensated outer ring (closed); inner cuts: compensated holes, plus
+//!   *slits*, cut edges that the union swallowed because both sides touch (open lines);
+//! - folds (net folds and tab hinges, which fold like mountains): on laser profiles real dash
+//!   geometry, one open 2-point path per dash ([`dash_intervals`]), mountain and valley on
+//!   their own layers (a second colour for valleys; scoring valleys from the back is left to
+//!   the operator, who can export the valley layer mirrored); on print profiles one solid
+//!   2-point path per fold with [`LineStyle::Dashed`] (valley) or [`LineStyle::DashDot`]
+//!   (mountain), and light tab fills;
+//! - etch: edge-match numbers on both sides of every glued seam ([`seam_labels`]), inside the
+//!   face next to the edge, along it and upright where possible; a part label;
+//! - annotation: the reference bar, the job's key parameters and (print) the legend, in a band
+//!   below the parts (or in a free spot when a part needs the full height).
+//!
+//! Print profiles use no kerf (paper is cut by hand). Output is deterministic: inputs are
+//! walked in order, no clocks, no hash-order iteration.
+
+mod dashes;
+mod draw;
+mod footer;
+mod labels;
+mod piece;
+
+pub use dashes::{MIN_DASH_MM, dash_intervals};
+pub use footer::{BAR_HEIGHT_MM, BAR_LENGTH_MM};
+pub use labels::{PlacedLabel, RUN_CORNER_DEG, SeamLabel, match_text, place_labels, seam_labels};
+
+pub use piece::{FOLD_WEB_MM, FoldLine, fold_webs};
+
+use super::drawing::{Drawing, LineStyle, Operation};
+use super::kerf::KerfError;
+use super::material::{ColourProfile, Material, SheetSize};
+use super::nest::{self, NestError, NestOptions, Part, Placed};
+use crate::net::Net;
+use draw::draw_part;
+use glam::DVec2;
+use piece::{PieceGeom, piece_geom};
+
+/// Default font size of edge-match numbers (mm, about 8.5 pt).
+pub const DEFAULT_LABEL_MM: f64 = 3.0;
+/// Smallest font size of an edge-match number on a short seam (mm).
+pub const MIN_LABEL_MM: f64 = 1.2;
+/// Default font size of part labels (mm).
+pub const DEFAULT_PART_LABEL_MM: f64 = 4.0;
+/// Dash and gap of printed fold lines (mm).
+pub const PRINT_DASH_MM: f64 = 3.0;
+/// Gap of printed fold lines (mm).
+pub const PRINT_GAP_MM: f64 = 1.5;
+/// Estimated advance of one character as a fraction of the font size (sans-serif digits and
+/// lower case are about 0.55; a little more keeps estimates on the safe side).
+pub const TEXT_ADVANCE_EM: f64 = 0.6;
+/// Cap height as a fraction of the font size.
+pub const CAP_HEIGHT_EM: f64 = 0.72;
+/// Gap between an edge and the glyphs of its label, as a fraction of the font size.
+pub const LABEL_GAP_EM: f64 = 0.35;
+/// A cut side whose midpoint is farther than this (mm) from the union outline lies inside the
+/// part and is cut as a slit.
+pub const SLIT_TOL_MM: f64 = 1e-4;
+/// Gap between the parts and the footer band (mm).
+pub const FOOTER_GAP_MM: f64 = 3.0;
+/// Most parts (copies times pieces) in one job.
+pub const MAX_PARTS: usize = 10_000;
+
+/// Layout settings, with defaults.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComposeOptions {
+    /// Spacing between parts (mm).
+    pub spacing_mm: f64,
+    /// Allow free rotation angles in nesting (quarter turns are always allowed).
+    pub free_rotation: bool,
+    /// Font size of edge-match numbers (mm).
+    pub label_mm: f64,
+    /// Font size of part labels (mm).
+    pub part_label_mm: f64,
+}
+
+impl Default for ComposeOptions {
+    fn default() -> Self {
+        Self {
+            spacing_mm: nest::DEFAULT_SPACING_MM,
+            free_rotation: true,
+            label_mm: DEFAULT_LABEL_MM,
+            part_label_mm: DEFAULT_PART_LABEL_MM,
+        }
+    }
+}
+
+/// A cut-file job.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComposeInput {
+    /// (tile name, its net, number of copies); names must be unique.
+    pub nets: Vec<(String, Net, usize)>,
+    /// The material.
+    pub material: Material,
+    /// The sheet.
+    pub sheet: SheetSize,
+    /// The colour profile.
+    pub profile: ColourProfile,
+    /// Title, shown on every sheet.
+    pub title: String,
+    /// The job's key parameters, one line each (shown on every sheet).
+    pub params_text: Vec<String>,
+    /// Layout settings.
+    pub options: ComposeOptions,
+}
+
+/// Where one part went.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartReport {
+    /// Part id (also its SVG group id suffix).
+    pub id: String,
+    /// Tile name.
+    pub tile: String,
+    /// Index into [`ComposeInput::nets`].
+    pub net: usize,
+    /// Copy number (1-based).
+    pub copy: usize,
+    /// Piece of the net.
+    pub piece: usize,
+    /// Sheet (0-based).
+    pub sheet: usize,
+    /// The placement (net coordinates to sheet coordinates).
+    pub placed: Placed,
+    /// Area of the compensated outline (mm^2).
+    pub area_mm2: f64,
+}
+
+/// What composition produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComposeReport {
+    /// Number of sheets.
+    pub sheets: usize,
+    /// Per sheet: area of the compensated parts / area of the whole sheet (0..1).
+    pub utilisation: Vec<f64>,
+    /// Every part, in input order (tile, copy, piece).
+    pub parts: Vec<PartReport>,
+    /// Kerf used for compensation (mm; 0 on print profiles).
+    pub kerf_mm: f64,
+    /// Folds (per part) too short for any dash (see [`dash_intervals`]).
+    pub folds_without_dashes: usize,
+    /// Slits cut inside parts (per part).
+    pub slits: usize,
+    /// Gaps between flaps narrower than the kerf, closed by compensation (per part): the
+    /// waste behind is cut as a hole, the flaps stay joined by a sliver to part by hand.
+    pub closed_gaps: usize,
+    /// Notes for the user (fallbacks taken).
+    pub notes: Vec<String>,
+}
+
+/// Drawings and report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Composition {
+    /// One drawing per sheet.
+    pub drawings: Vec<Drawing>,
+    /// The report.
+    pub report: ComposeReport,
+}
+
+/// Why a job cannot be composed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ComposeError {
+    /// No copy of anything.
+    #[error("nothing to compose: no net with at least one copy and one piece")]
+    Nothing,
+    /// Two nets share a name (part ids would clash).
+    #[error("tile name {name:?} is used twice (as {id:?} in part ids)")]
+    DuplicateTile {
+        /// The name.
+        name: String,
+        /// Its id form.
+        id: String,
+    },
+    /// A net refers to a piece it does not have.
+    #[error("net {tile:?}: {what} refers to piece {piece}, but the net has {pieces} pieces")]
+    BadNet {
+        /// The tile.
+        tile: String,
+        /// "fold 3", "cut 7".
+        what: String,
+        /// The piece index.
+        piece: usize,
+        /// Pieces in the net.
+        pieces: usize,
+    },
+    /// An option is out of range.
+    #[error("{name} = {value} is out of range: expected {range}")]
+    InvalidOption {
+        /// The option.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// The range.
+        range: &'static str,
+    },
+    /// The outline of a piece cannot be built or compensated.
+    #[error("piece {piece} of tile {tile:?}: {source}")]
+    Kerf {
+        /// The tile.
+        tile: String,
+        /// The piece.
+        piece: usize,
+        /// What went wrong.
+        source: KerfError,
+    },
+    /// A piece does not fit on the sheet.
+    #[error(
+        "piece {part:?} ({part_w_mm:.1} x {part_h_mm:.1} mm) does not fit on sheet {sheet:?} \
+         ({sheet_w_mm} x {sheet_h_mm} mm, {usable_w_mm:.1} x {usable_h_mm:.1} mm inside the \
+         margins) in any rotation: choose a larger sheet or a smaller tile"
+    )]
+    PieceTooLarge {
+        /// The part id.
+        part: String,
+        /// Bounding box width of the compensated outline (mm).
+        part_w_mm: f64,
+        /// Bounding box height (mm).
+        part_h_mm: f64,
+        /// The sheet's name.
+        sheet: String,
+        /// Sheet width (mm).
+        sheet_w_mm: f64,
+        /// Sheet height (mm).
+        sheet_h_mm: f64,
+        /// Width inside the margins (mm).
+        usable_w_mm: f64,
+        /// Height inside the margins (mm).
+        usable_h_mm: f64,
+    },
+    /// Nesting failed otherwise.
+    #[error(transparent)]
+    Nest(NestError),
+}
+
+/// "Warp tile" -> "warp-tile": characters safe in SVG ids.
+fn id_form(name: &str) -> String {
+    let s: String = name
+        .trim()
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    if s.is_empty() { "tile".into() } else { s }
+}
+
+/// Shortest decimal form of a length (at most 3 decimals): 0.2 -> "0.2", 0 -> "0".
+pub fn fmt_mm(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+fn check_options(o: &ComposeOptions) -> Result<(), ComposeError> {
+    let bad = |name, value, range| Err(ComposeError::InvalidOption { name, value, range });
+    if !(o.label_mm.is_finite() && (MIN_LABEL_MM..=20.0).contains(&o.label_mm)) {
+        return bad("label_mm", o.label_mm, "[1.2, 20] mm");
+    }
+    if !(o.part_label_mm.is_finite() && (MIN_LABEL_MM..=50.0).contains(&o.part_label_mm)) {
+        return bad("part_label_mm", o.part_label_mm, "[1.2, 50] mm");
+    }
+    Ok(())
+}
+
+/// One part to nest, with what it needs to be drawn.
+struct Job<'a> {
+    id: String,
+    label: String,
+    tile: &'a str,
+    net: usize,
+    copy: usize,
+    piece: usize,
+    geom: &'a PieceGeom,
+}
+
+/// Composes the sheets of a job. Nothing is drawn unless everything fits.
+pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
+    check_options(&input.options)?;
+    let kerf_mm = if input.profile.print {
+        0.0
+    } else {
+        input.material.kerf_mm
+    };
+    // Geometry per (net, piece), shared by the copies.
+    let mut ids: Vec<String> = Vec::new();
+    let mut geoms: Vec<Vec<PieceGeom>> = Vec::new();
+    for (tile, net, copies) in &input.nets {
+        let id = id_form(tile);
+        if ids.contains(&id) {
+            return Err(ComposeError::DuplicateTile {
+                name: tile.clone(),
+                id,
+            });
+        }
+        ids.push(id);
+        let pieces = net.pieces.len();
+        let folds = net
+            .folds
+            .iter()
+            .enumerate()
+            .map(|(k, f)| ("fold", k, f.piece));
+        let cuts = net
+            .cuts
+            .iter()
+            .enumerate()
+            .map(|(k, c)| ("cut", k, c.piece));
+        if let Some((kind, k, piece)) = folds.chain(cuts).find(|(_, _, p)| *p >= pieces) {
+            return Err(ComposeError::BadNet {
+                tile: tile.clone(),
+                what: format!("{kind} {k}"),
+                piece,
+                pieces,
+            });
+        }
+        let g = if *copies == 0 {
+            Vec::new()
+        } else {
+            let labels = place_labels(net, seam_labels(net), input.options.label_mm);
+            (0..pieces)
+                .map(|p| piece_geom(net, p, kerf_mm, tile, &labels))
+                .collect::<Result<_, _>>()?
+        };
+        geoms.push(g);
+    }
+    let total: f64 = input
+        .nets
+        .iter()
+        .zip(&geoms)
+        .map(|((_, _, copies), g)| *copies as f64 * g.len() as f64)
+        .sum();
+    if total > MAX_PARTS as f64 {
+        return Err(ComposeError::InvalidOption {
+            name: "copies x pieces",
+            value: total,
+            range: "at most 10000 parts per job",
+        });
+    }
+    let mut jobs: Vec<Job> = Vec::new();
+    for (ni, (tile, _, copies)) in input.nets.iter().enumerate() {
+        let multi = geoms[ni].len() > 1;
+        for copy in 1..=*copies {
+            for (piece, geom) in geoms[ni].iter().enumerate() {
+                let (mut id, mut label) =
+                    (format!("{}-{copy}", ids[ni]), format!("{tile} #{copy}"));
+                if multi {
+                    id.push_str(&format!("-p{}", piece + 1));
+                    label.push_str(&format!(" p{}", piece + 1));
+                }
+                jobs.push(Job {
+                    id,
+                    label,
+                    tile,
+                    net: ni,
+                    copy,
+                    piece,
+                    geom,
+                });
+            }
+        }
+    }
+    if jobs.is_empty() {
+        return Err(ComposeError::Nothing);
+    }
+    let mut notes = Vec::new();
+    for ((tile, _, copies), g) in input.nets.iter().zip(&geoms) {
+        for (p, geom) in g.iter().enumerate().filter(|_| *copies > 0) {
+            let gaps = &geom.closed_gaps;
+            let Some(first) = gaps.first() else {
+                continue;
+            };
+            let by_hand: Vec<_> = gaps.iter().filter(|g| g.slit.is_none()).collect();
+            let mut note = format!(
+                "tile {tile:?} piece {p}: {} gap(s) between flaps narrower than the kerf {} mm \
+                 (first near ({:.1}, {:.1}) in net coordinates): the waste behind is cut as a \
+                 hole",
+                gaps.len(),
+                fmt_mm(kerf_mm),
+                first.at.x,
+                first.at.y
+            );
+            if by_hand.is_empty() {
+                note.push_str(" and the gap as a slit");
+            } else {
+                note.push_str(&format!(
+                    "; {} gap(s) found no slit and leave the flaps joined by a sliver: part \
+                     them by hand",
+                    by_hand.len()
+                ));
+            }
+            notes.push(note);
+        }
+    }
+    layout(input, &jobs, kerf_mm, notes)
+}
+
+/// Nesting, footer placement and drawing.
+fn layout(
+    input: &ComposeInput,
+    jobs: &[Job],
+    kerf_mm: f64,
+    mut notes: Vec<String>,
+) -> Result<Composition, ComposeError> {
+    let s = &input.sheet;
+    let (m, mat, prof) = (s.margin_mm, &input.material, &input.profile);
+    let parts: Vec<Part> = jobs
+        .iter()
+        .map(|j| Part {
+            id: j.id.clone(),
+            outline: j.geom.cut.outer.clone(),
+        })
+        .collect();
+    let usable = DVec2::new(s.width_mm - 2.0 * m, s.height_mm - 2.0 * m);
+    let legend = prof.print.then_some((
+        LineStyle::Dashed {
+            dash_mm: PRINT_DASH_MM,
+            gap_mm: PRINT_GAP_MM,
+        },
+        LineStyle::DashDot {
+            dash_mm: PRINT_DASH_MM,
+            gap_mm: PRINT_GAP_MM,
+        },
+    ));
+    let bar_label = format!("{} mm, kerf {} mm", fmt_mm(BAR_LENGTH_MM), fmt_mm(kerf_mm));
+    let lines_for = |sheet: usize, sheets: usize| -> Vec<String> {
+        let mut l = vec![format!("{} - sheet {} of {sheets}", input.title, sheet + 1)];
+        if prof.print {
+            l[0].push_str(" - print at 100 % / actual size");
+            l.push(format!(
+                "material {}: valley folds dashed, mountain folds dash-dot",
+                mat.name
+            ));
+        } else {
+            l.push(format!(
+                "material {}: kerf {} mm, folds {} {}/{} mm, bridge {} mm",
+                mat.name,
+                fmt_mm(kerf_mm),
+                mat.fold.name(),
+                fmt_mm(mat.dash_mm),
+                fmt_mm(mat.gap_mm),
+                fmt_mm(mat.bridge_mm)
+            ));
+        }
+        l.push(format!(
+            "sheet {} {} x {} mm, colour profile {}",
+            s.name,
+            fmt_mm(s.width_mm),
+            fmt_mm(s.height_mm),
+            prof.name
+        ));
+        l.extend(input.params_text.iter().cloned());
+        l
+    };
+    // The block's size does not depend on the sheet number's digits much; measure with a
+    // two-digit count.
+    let probe = footer::block(&bar_label, &lines_for(98, 99), legend, usable.x);
+    let opts = NestOptions {
+        sheet_w_mm: s.width_mm,
+        sheet_h_mm: s.height_mm,
+        margin_mm: m,
+        spacing_mm: input.options.spacing_mm,
+        free_rotation: input.options.free_rotation,
+    };
+    let band = probe.h + FOOTER_GAP_MM;
+    let fits_band = probe.w <= usable.x && band < usable.y;
+    let too_large = |e: NestError| match e {
+        NestError::PartTooLarge {
+            part,
+            part_w_mm,
+            part_h_mm,
+            ..
+        } => ComposeError::PieceTooLarge {
+            part,
+            part_w_mm,
+            part_h_mm,
+            sheet: s.name.clone(),
+            sheet_w_mm: s.width_mm,
+            sheet_h_mm: s.height_mm,
+            usable_w_mm: usable.x,
+            usable_h_mm: usable.y,
+        },
+        e => ComposeError::Nest(e),
+    };
+    let banded = if fits_band {
+        let mut o = opts;
+        o.sheet_h_mm -= band;
+        match nest::nest(&parts, &o) {
+            Ok(n) => Some(n),
+            Err(NestError::PartTooLarge { .. }) => None,
+            Err(e) => return Err(ComposeError::Nest(e)),
+        }
+    } else {
+        None
+    };
+    // The band costs sheet height: when it leads to several sheets, nesting on the full
+    // height may need fewer (the footer then goes into a free spot).
+    let (nesting, in_band) = match banded {
+        Some(n) if n.sheets <= 1 => (n, true),
+        Some(n) => match nest::nest(&parts, &opts) {
+            Ok(full) if full.sheets < n.sheets => (full, false),
+            _ => (n, true),
+        },
+        None => (nest::nest(&parts, &opts).map_err(too_large)?, false),
+    };
+    let sheets = nesting.sheets;
+    let mut drawings: Vec<Drawing> = (0..sheets)
+        .map(|_| Drawing {
+            width_mm: s.width_mm,
+            height_mm: s.height_mm,
+            title: input.title.clone(),
+            profile: prof.name.clone(),
+            paths: Vec::new(),
+            texts: Vec::new(),
+        })
+        .collect();
+    let (mut undashed, mut slits, mut closed_gaps) = (0, 0, 0);
+    let mut reports = Vec::with_capacity(jobs.len());
+    let mut area = vec![0.0; sheets];
+    for (j, pl) in jobs.iter().zip(&nesting.placed) {
+        undashed += draw_part(&mut drawings[pl.sheet], j.geom, pl, &j.id, &j.label, input);
+        slits += j.geom.slits.len();
+        closed_gaps += j.geom.closed_gaps.len();
+        let a = j.geom.cut.area();
+        area[pl.sheet] += a;
+        reports.push(PartReport {
+            id: j.id.clone(),
+            tile: j.tile.to_string(),
+            net: j.net,
+            copy: j.copy,
+            piece: j.piece,
+            sheet: pl.sheet,
+            placed: *pl,
+            area_mm2: a,
+        });
+    }
+    for (k, d) in drawings.iter_mut().enumerate() {
+        let b = footer::block(&bar_label, &lines_for(k, sheets), legend, usable.x);
+        let spot = if in_band {
+            Some((DVec2::new(m, s.height_mm - m - b.h), false))
+        } else {
+            let obstacles: Vec<Vec<DVec2>> = d
+                .paths
+                .iter()
+                .filter(|p| p.op == Operation::OuterCut)
+                .map(|p| p.points.clone())
+                .collect();
+            let lo = DVec2::splat(m);
+            let hi = DVec2::new(s.width_mm - m, s.height_mm - m);
+            footer::find_spot(b.w, b.h, lo, hi, &obstacles, input.options.spacing_mm)
+        };
+        match spot {
+            Some((origin, turned)) => {
+                let (p, t) = footer::place(&b, origin, turned);
+                d.paths.extend(p);
+                d.texts.extend(t);
+            }
+            None => notes.push(format!(
+                "sheet {}: no free room for the reference bar and parameters",
+                k + 1
+            )),
+        }
+    }
+    if undashed > 0 {
+        notes.push(format!(
+            "{undashed} fold(s) too short for a dash of {} mm between their bridges and webs: \
+             crease them by hand",
+            fmt_mm(MIN_DASH_MM)
+        ));
+    }
+    let sheet_area = s.width_mm * s.height_mm;
+    Ok(Composition {
+        drawings,
+        report: ComposeReport {
+            sheets,
+            utilisation: area.iter().map(|a| a / sheet_area).collect(),
+            parts: reports,
+            kerf_mm,
+            folds_without_dashes: undashed,
+            slits,
+            closed_gaps,
+            notes,
+        },
+    })
+}

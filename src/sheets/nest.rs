@@ -15,14 +15,19 @@
 //! `docs/nesting.md` explains the choices and gives measured utilisation.
 
 mod raster;
+mod row;
 mod search;
 mod shape;
 
+pub use row::row_pack;
+
 pub use search::SLIDE_MIN_STEP_MM;
-pub use shape::{ENVELOPE_ARC_STEP_RAD, ENVELOPE_SLACK_MM, FREE_ANGLES, MIN_PART_AREA_MM2};
+pub use shape::{
+    ENVELOPE_ARC_STEP_RAD, ENVELOPE_SLACK_MM, FREE_ANGLES, MAX_COORD_MM, MIN_PART_AREA_MM2,
+};
 
 use glam::DVec2;
-use search::{Frame, Gravity, Sheet};
+use search::{Frame, Sheet, Strategy};
 use shape::{Oriented, Prepared};
 
 /// Default margin between the parts and the sheet edge (mm), as for printed sheets.
@@ -36,7 +41,7 @@ pub const MAX_SPACING_MM: f64 = 100.0;
 
 /// Raster cells aimed at per sheet: the cell side is `sqrt(sheet area / TARGET_CELLS)` (2 mm
 /// on a 600 x 400 mm bed, about 1 mm on A4), unless the smallest part asks for finer cells.
-const TARGET_CELLS: f64 = 60_000.0;
+const TARGET_CELLS: f64 = 120_000.0;
 /// The cell side is at most the smallest part's smaller extent divided by this.
 const CELLS_PER_PART: f64 = 16.0;
 /// Smallest raster cell (mm).
@@ -240,8 +245,11 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
             if p.class != i {
                 return Vec::new();
             }
+            // Only rotations that fit the usable area (this also bounds the rasters' size).
+            let (uw, uh) = (frame.w - 2.0 * frame.margin, frame.h - 2.0 * frame.margin);
             p.angles
                 .iter()
+                .filter(|&&a| shape::fits(p, a, uw, uh))
                 .map(|&a| Oriented::new(p, a, frame.cell))
                 .collect()
         })
@@ -252,10 +260,15 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
         }
     }
     let mut order: Vec<usize> = (0..parts.len()).collect();
-    order.sort_by(|&a, &b| prepared[b].area.total_cmp(&prepared[a].area).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| {
+        prepared[b]
+            .area
+            .total_cmp(&prepared[a].area)
+            .then(a.cmp(&b))
+    });
     let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
     let mut best: Option<Nesting> = None;
-    for g in [Gravity::Up, Gravity::Left] {
+    for g in Strategy::ALL {
         let placed = fill(&prepared, &orients, &frame, &order, g);
         let sheets = placed.iter().map(|p| p.sheet + 1).max().unwrap_or(0);
         let utilisation = utilisation(&placed, &areas, sheets, opts);
@@ -320,7 +333,7 @@ fn fill(
     orients: &[Vec<Oriented>],
     frame: &Frame,
     order: &[usize],
-    g: Gravity,
+    g: Strategy,
 ) -> Vec<Placed> {
     let usable = (frame.w - 2.0 * frame.margin) * (frame.h - 2.0 * frame.margin);
     let mut sheets: Vec<Sheet> = Vec::new();
@@ -368,7 +381,7 @@ fn best_on(
     frame: &Frame,
     orients: &[Oriented],
     class: usize,
-    g: Gravity,
+    g: Strategy,
 ) -> Option<(usize, DVec2)> {
     let mut cands: Vec<((f64, f64), usize, DVec2)> = orients
         .iter()
@@ -385,7 +398,11 @@ fn best_on(
         .take(SLIDE_CANDIDATES)
         .map(|(_, ri, p)| {
             let o = &orients[ri];
-            let p = if empty { p } else { sheet.slide(frame, o, p, g) };
+            let p = if empty {
+                p
+            } else {
+                sheet.slide(frame, o, p, g)
+            };
             (g.score(o, p), ri, p)
         })
         .min_by(|a, b| cmp_score(a.0, b.0).then(a.1.cmp(&b.1)))
@@ -394,61 +411,6 @@ fn best_on(
 
 fn cmp_score(a: (f64, f64), b: (f64, f64)) -> std::cmp::Ordering {
     a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1))
-}
-
-/// The baseline: each part's axis-aligned bounding box, landscape when it fits (else turned a
-/// quarter), left to right in shelves top to bottom, a new sheet when a shelf does not fit.
-/// Same errors as [`nest`].
-pub fn row_pack(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
-    validate(opts)?;
-    let prepared = parts
-        .iter()
-        .map(|p| shape::prepare(p, 0.0, false))
-        .collect::<Result<Vec<Prepared>, _>>()?;
-    let (m, s) = (opts.margin_mm, opts.spacing_mm);
-    let (uw, uh) = (opts.sheet_w_mm - 2.0 * m, opts.sheet_h_mm - 2.0 * m);
-    let (mut sheet, mut x, mut y, mut shelf) = (0usize, m, m, 0.0f64);
-    let mut placed = Vec::with_capacity(parts.len());
-    for (i, p) in prepared.iter().enumerate() {
-        let dims = |a: f64| {
-            let (lo, hi) = shape::bbox(p.outline.iter().map(|&q| shape::to_sheet(a, q)));
-            (a, lo, hi - lo)
-        };
-        let flat = dims(0.0);
-        let turned = dims(std::f64::consts::FRAC_PI_2);
-        let (first, second) = if flat.2.y <= turned.2.y {
-            (flat, turned)
-        } else {
-            (turned, flat)
-        };
-        let fits = |d: &DVec2| d.x <= uw + search::CONTAIN_EPS_MM && d.y <= uh + search::CONTAIN_EPS_MM;
-        let (angle, lo, size) = [first, second]
-            .into_iter()
-            .find(|c| fits(&c.2))
-            .ok_or_else(|| too_large(&parts[i], opts))?;
-        if x + size.x > opts.sheet_w_mm - m + search::CONTAIN_EPS_MM {
-            (x, y, shelf) = (m, y + shelf + s, 0.0);
-        }
-        if y + size.y > opts.sheet_h_mm - m + search::CONTAIN_EPS_MM {
-            (sheet, x, y, shelf) = (sheet + 1, m, m, 0.0);
-        }
-        placed.push(Placed {
-            part: i,
-            sheet,
-            rotation_rad: angle,
-            offset: DVec2::new(x, y) - lo,
-        });
-        x += size.x + s;
-        shelf = shelf.max(size.y);
-    }
-    let sheets = if placed.is_empty() { 0 } else { sheet + 1 };
-    let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
-    let utilisation = utilisation(&placed, &areas, sheets, opts);
-    Ok(Nesting {
-        placed,
-        sheets,
-        utilisation,
-    })
 }
 
 #[cfg(test)]
@@ -471,8 +433,16 @@ mod tests {
     fn too_large_names_part_and_sizes() {
         let e = nest(&[rect("big", 300.0, 250.0)], &NestOptions::default()).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("\"big\"") && msg.contains("300.0 x 250.0") && msg.contains("210.0 x 297.0"), "{msg}");
-        assert_eq!(row_pack(&[rect("big", 300.0, 250.0)], &NestOptions::default()).unwrap_err(), e);
+        assert!(
+            msg.contains("\"big\"")
+                && msg.contains("300.0 x 250.0")
+                && msg.contains("210.0 x 297.0"),
+            "{msg}"
+        );
+        assert_eq!(
+            row_pack(&[rect("big", 300.0, 250.0)], &NestOptions::default()).unwrap_err(),
+            e
+        );
     }
 
     #[test]
@@ -487,7 +457,9 @@ mod tests {
 
     #[test]
     fn squares_fill_a_sheet() {
-        let parts: Vec<Part> = (0..20).map(|i| rect(&format!("s{i}"), 40.0, 40.0)).collect();
+        let parts: Vec<Part> = (0..20)
+            .map(|i| rect(&format!("s{i}"), 40.0, 40.0))
+            .collect();
         let o = NestOptions {
             sheet_w_mm: 200.0,
             sheet_h_mm: 200.0,

@@ -215,6 +215,9 @@ mod tests {
                 assert_eq!(sheet.collides(&shape, col, row), brute, "{col} {row}");
             }
         }
-        assert!(sheet.collides(&shape, 131, 0), "sticking out counts as occupied");
+        assert!(
+            sheet.collides(&shape, 131, 0),
+            "sticking out counts as occupied"
+        );
     }
 }

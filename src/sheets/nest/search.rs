@@ -33,22 +33,64 @@ pub enum Gravity {
     Left,
 }
 
-impl Gravity {
+/// How the rotations of a part are ranked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Score {
+    /// By the outline's centroid along gravity (lets heavy ends sink into gaps).
+    Centroid,
+    /// By the outline's far edge along gravity (keeps the packing front low).
+    FarEdge,
+}
+
+/// Gravity and ranking of one fill pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Strategy {
+    /// Which way parts fall.
+    pub gravity: Gravity,
+    /// How rotations are ranked.
+    pub score: Score,
+}
+
+impl Strategy {
+    /// The passes [`super::nest`] tries, in order (ties keep the earlier one).
+    pub const ALL: [Strategy; 4] = [
+        Strategy {
+            gravity: Gravity::Up,
+            score: Score::Centroid,
+        },
+        Strategy {
+            gravity: Gravity::Left,
+            score: Score::Centroid,
+        },
+        Strategy {
+            gravity: Gravity::Up,
+            score: Score::FarEdge,
+        },
+        Strategy {
+            gravity: Gravity::Left,
+            score: Score::FarEdge,
+        },
+    ];
+
     /// The slide directions, primary first.
     fn dirs(self) -> [DVec2; 2] {
-        match self {
+        match self.gravity {
             Gravity::Up => [DVec2::NEG_Y, DVec2::NEG_X],
             Gravity::Left => [DVec2::NEG_X, DVec2::NEG_Y],
         }
     }
 
-    /// Placement score, lower is better: the outline's centroid along the primary direction,
-    /// then along the secondary.
+    /// Placement score, lower is better: along the primary direction, then the secondary.
     pub fn score(self, o: &Oriented, p: DVec2) -> (f64, f64) {
         let c = p + o.centroid;
-        match self {
-            Gravity::Up => (c.y, c.x),
-            Gravity::Left => (c.x, c.y),
+        let far = p + o.part_hi;
+        let key = match self.score {
+            Score::Centroid => c,
+            Score::FarEdge => DVec2::new(far.x, far.y),
+        };
+        match self.gravity {
+            Gravity::Up => (key.y, c.x),
+            Gravity::Left => (key.x, c.y),
         }
     }
 }
@@ -110,7 +152,13 @@ impl Sheet {
 
     /// The first raster position (in gravity order) where `o` fits, for the search state
     /// `key` = (part class, rotation index). On an empty sheet: the range's corner.
-    pub fn scan(&mut self, f: &Frame, o: &Oriented, key: (usize, usize), g: Gravity) -> Option<DVec2> {
+    pub fn scan(
+        &mut self,
+        f: &Frame,
+        o: &Oriented,
+        key: (usize, usize),
+        s: Strategy,
+    ) -> Option<DVec2> {
         let (lo, hi) = f.range(o)?;
         if self.boxes.is_empty() {
             return Some(lo);
@@ -126,7 +174,7 @@ impl Sheet {
         let start = self.cursors.get(&key).copied().unwrap_or(0);
         let pad = f.pad as i64;
         for idx in start..total {
-            let (i, j) = match g {
+            let (i, j) = match s.gravity {
                 Gravity::Up => (i0 + (idx % ni) as i64, j0 + (idx / ni) as i64),
                 Gravity::Left => (i0 + (idx / nj) as i64, j0 + (idx % nj) as i64),
             };
@@ -167,7 +215,7 @@ impl Sheet {
     }
 
     /// Slides a free position towards gravity while it stays exactly free.
-    pub fn slide(&self, f: &Frame, o: &Oriented, mut p: DVec2, g: Gravity) -> DVec2 {
+    pub fn slide(&self, f: &Frame, o: &Oriented, mut p: DVec2, g: Strategy) -> DVec2 {
         for _ in 0..SLIDE_ROUNDS {
             let start = p;
             for d in g.dirs() {

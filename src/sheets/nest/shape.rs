@@ -27,6 +27,10 @@ pub const ENVELOPE_SLACK_MM: f64 = 1e-4;
 /// Smallest part area (mm^2) accepted: anything smaller is a degenerate outline.
 pub const MIN_PART_AREA_MM2: f64 = 1e-6;
 
+/// Largest coordinate accepted in an outline (mm): a kilometre, far beyond any sheet, and
+/// well inside i_overlay's float range.
+pub const MAX_COORD_MM: f64 = 1e6;
+
 /// Number of evenly spaced angles tried with free rotation (15 degree steps).
 pub const FREE_ANGLES: usize = 24;
 
@@ -64,6 +68,15 @@ pub fn prepare(part: &Part, spacing_mm: f64, free_rotation: bool) -> Result<Prep
     }
     if let Some(i) = part.outline.iter().position(|p| !p.is_finite()) {
         return Err(bad(format!("outline point {i} is not finite")));
+    }
+    if let Some(i) = part
+        .outline
+        .iter()
+        .position(|p| p.abs().max_element() > MAX_COORD_MM)
+    {
+        return Err(bad(format!(
+            "outline point {i} is more than {MAX_COORD_MM} mm from the origin"
+        )));
     }
     let mut outline = part.outline.clone();
     let a2 = signed_area2(&outline);
@@ -103,7 +116,11 @@ fn grow(outline: &[DVec2], r: f64) -> Option<Vec<DVec2>> {
     let outer = shapes
         .into_iter()
         .filter_map(|s| s.into_iter().next())
-        .map(|c| c.into_iter().map(|[x, y]| DVec2::new(x, y)).collect::<Vec<_>>())
+        .map(|c| {
+            c.into_iter()
+                .map(|[x, y]| DVec2::new(x, y))
+                .collect::<Vec<_>>()
+        })
         .max_by(|a, b| signed_area2(a).total_cmp(&signed_area2(b)))?;
     (outer.len() >= 3).then_some(outer)
 }
@@ -143,6 +160,13 @@ fn min_box_angle(outline: &[DVec2]) -> f64 {
         }
     }
     best.1
+}
+
+/// Whether the outline turned by `angle` fits a `w x h` mm box.
+pub fn fits(p: &Prepared, angle: f64, w: f64, h: f64) -> bool {
+    let (lo, hi) = bbox(p.outline.iter().map(|&q| to_sheet(angle, q)));
+    let e = super::search::CONTAIN_EPS_MM;
+    hi.x - lo.x <= w + e && hi.y - lo.y <= h + e
 }
 
 /// `R(angle) * (p.x, -p.y)`: net coordinates (y up) turned onto the sheet (y down).
@@ -195,7 +219,12 @@ impl Oriented {
         let tris = p
             .tris
             .iter()
-            .filter_map(|t| ccw([envelope[t[0]], envelope[t[1]], envelope[t[2]]], OVERLAP_EPS_MM))
+            .filter_map(|t| {
+                ccw(
+                    [envelope[t[0]], envelope[t[1]], envelope[t[2]]],
+                    OVERLAP_EPS_MM,
+                )
+            })
             .collect();
         let size = ehi - elo;
         let mut raster = Bitmap::new(
@@ -264,9 +293,17 @@ mod tests {
     fn free_rotation_includes_the_min_box_angle() {
         let mut r = rect(10.0, 2.0);
         let a = 0.3f64;
-        r.outline = r.outline.iter().map(|&q| DVec2::from_angle(a).rotate(q)).collect();
+        r.outline = r
+            .outline
+            .iter()
+            .map(|&q| DVec2::from_angle(a).rotate(q))
+            .collect();
         let p = prepare(&r, 0.0, true).unwrap();
-        let o: Vec<Oriented> = p.angles.iter().map(|&t| Oriented::new(&p, t, 1.0)).collect();
+        let o: Vec<Oriented> = p
+            .angles
+            .iter()
+            .map(|&t| Oriented::new(&p, t, 1.0))
+            .collect();
         let best = o
             .iter()
             .map(|o| o.size.x * o.size.y)
