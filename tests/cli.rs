@@ -214,3 +214,89 @@ fn unfold_reports_and_writes() {
     let o = wf(&["unfold", "--tabs", "-1", "-o", "x.json", "--obj", "x.obj"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn sample_jobs_build() {
+    for entry in std::fs::read_dir("samples").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let dir = tempfile::tempdir().unwrap();
+            let o = wf(&[
+                "build",
+                path.to_str().unwrap(),
+                "-o",
+                dir.path().to_str().unwrap(),
+            ]);
+            assert_eq!(
+                o.status.code(),
+                Some(0),
+                "{}: {}",
+                path.display(),
+                stderr(&o)
+            );
+            let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
+            let v: serde_json::Value = serde_json::from_str(&summary).unwrap();
+            assert_eq!(v["net"]["pieces"], 1, "{}", path.display());
+            assert!(
+                v["sheets"]["sheets"].as_u64().unwrap() >= 1,
+                "{}",
+                path.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn sheets_command_writes_svg_and_pdf() {
+    let dir = tempfile::tempdir().unwrap();
+    let (net, obj) = (dir.path().join("n.json"), dir.path().join("n.obj"));
+    let o = wf(&[
+        "unfold",
+        "-o",
+        net.to_str().unwrap(),
+        "--obj",
+        obj.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = dir.path().join("sheets");
+    let o = wf(&[
+        "sheets",
+        net.to_str().unwrap(),
+        "--sheet",
+        "bed-600x400",
+        "--copies",
+        "4",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(out.join("sheet-01.svg").exists());
+    assert!(out.join("sheets.pdf").exists());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["parts"], 4);
+    // Unknown names list what is available; nothing is written.
+    let bad = dir.path().join("bad");
+    let o = wf(&[
+        "sheets",
+        net.to_str().unwrap(),
+        "--material",
+        "balsa",
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cardstock-300gsm"), "{}", stderr(&o));
+    assert!(!bad.exists());
+    let o = wf(&[
+        "sheets",
+        net.to_str().unwrap(),
+        "--sheet",
+        "20x20",
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(!bad.exists());
+    let o = wf(&["sheets", "--list"]);
+    assert_eq!(o.status.code(), Some(0));
+}
