@@ -75,9 +75,10 @@ pub struct TileArgs {
     /// Smoothing scheme: corner, vertex or limit (the authors' generator).
     #[arg(long, default_value = "limit")]
     pub scheme: String,
-    /// Cell edge in mm.
-    #[arg(long, default_value_t = params::DEFAULT_SIZE_MM, allow_negative_numbers = true)]
-    pub size: f64,
+    /// Cell edge in mm (default 50). With `unfold --mesh`: scale the mesh so that the largest
+    /// side of its bounding box is this many mm.
+    #[arg(long, allow_negative_numbers = true)]
+    pub size: Option<f64>,
 }
 
 impl TileArgs {
@@ -85,7 +86,8 @@ impl TileArgs {
     pub fn params(&self) -> Result<TileParams, CliError> {
         let scheme = Scheme::parse(&self.scheme).map_err(CliError::input)?;
         let smoothing = Smoothing::new(scheme, self.smooth).map_err(CliError::input)?;
-        TileParams::new(self.a, self.b, smoothing, self.size).map_err(CliError::input)
+        let size = self.size.unwrap_or(params::DEFAULT_SIZE_MM);
+        TileParams::new(self.a, self.b, smoothing, size).map_err(CliError::input)
     }
 }
 

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 use wovenfold::mesh::{Mesh, obj};
 use wovenfold::output::OutputSet;
-use wovenfold::params::{self, validate_size};
+use wovenfold::params::validate_size;
 use wovenfold::unfold::{self, UnfoldOptions, Unfolding};
 use wovenfold::{Part, Tile};
 
@@ -15,25 +15,11 @@ pub struct UnfoldCmd {
     /// Unfold this OBJ mesh instead of a tile (units are taken as mm unless --size is given).
     #[arg(long)]
     pub mesh: Option<PathBuf>,
-    /// Height parameter a of the tile, 0 < a <= 1.
-    #[arg(long, default_value_t = params::DEFAULT_A, allow_negative_numbers = true)]
-    pub a: f64,
-    /// Width parameter b of the tile, 0 <= b <= 1.
-    #[arg(long, default_value_t = params::DEFAULT_B, allow_negative_numbers = true)]
-    pub b: f64,
-    /// Smoothing rounds (0..=6).
-    #[arg(long, default_value_t = 0)]
-    pub smooth: u32,
-    /// Smoothing scheme: corner, vertex or limit.
-    #[arg(long, default_value = "limit")]
-    pub scheme: String,
-    /// Tile part: warp or weft (the same shape; cell is two solids and unfolds as two nets).
+    #[command(flatten)]
+    pub tile: TileArgs,
+    /// Tile part: warp or weft (the same shape, turned; a cell is two of them).
     #[arg(long, default_value = "warp")]
     pub part: String,
-    /// Tile: the cell edge in mm (default 50). Mesh: scale so that the largest side of the
-    /// bounding box is this many mm.
-    #[arg(long, allow_negative_numbers = true)]
-    pub size: Option<f64>,
     /// Glue-tab width in mm (0 = no tabs).
     #[arg(long, default_value_t = unfold::DEFAULT_TAB_MM, allow_negative_numbers = true)]
     pub tabs: f64,
@@ -117,18 +103,11 @@ pub fn run(c: UnfoldCmd) -> CliResult {
     let opts = options(c.tabs, c.seed, c.restarts)?;
     let (mesh, title) = match &c.mesh {
         Some(path) => (
-            load_mesh(path, c.size)?,
+            load_mesh(path, c.tile.size)?,
             format!("net of {}", path.display()),
         ),
         None => {
-            let targs = TileArgs {
-                a: c.a,
-                b: c.b,
-                smooth: c.smooth,
-                scheme: c.scheme.clone(),
-                size: c.size.unwrap_or(params::DEFAULT_SIZE_MM),
-            };
-            let params = targs.params()?;
+            let params = c.tile.params()?;
             let part = super::parse_part(&c.part)?;
             if part == Part::Cell {
                 return Err(CliError::input(
