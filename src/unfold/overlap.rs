@@ -119,9 +119,21 @@ impl Grid {
     /// The owner of some stored triangle that overlaps `tri`, skipping owners for which
     /// `skip(owner)` is true.
     pub fn first_overlap(&self, tri: Tri, skip: impl Fn(usize) -> bool) -> Option<usize> {
+        self.first_overlap_eps(tri, self.eps, skip)
+    }
+
+    /// As [`Grid::first_overlap`] with another depth tolerance. A negative `eps` asks for
+    /// clearance: triangles closer than `-eps` (along an edge normal of either, so the test
+    /// errs towards reporting) count as overlapping.
+    pub fn first_overlap_eps(
+        &self,
+        tri: Tri,
+        eps: f64,
+        skip: impl Fn(usize) -> bool,
+    ) -> Option<usize> {
         let tri = ccw(tri, self.eps)?;
         let (lo, hi) = tri_box(&tri);
-        let e = self.eps;
+        let e = eps;
         for c in self.cells(lo, hi) {
             let Some(ids) = self.map.get(&c) else {
                 continue;

@@ -28,6 +28,11 @@ pub const BASES: [(f64, f64); 8] = [
     (0.0, 0.5),
 ];
 
+/// Clearance (mm) a tab keeps, where it can, from faces and tabs that do not meet its edge's
+/// endpoints: about one laser kerf, so that kerf compensation does not weld the tab to its
+/// neighbour. Tabs that fit only closer are still placed (after every clear variant failed).
+pub const TAB_CLEARANCE_MM: f64 = 0.2;
+
 /// Tabs below this width (mm) are not worth cutting; an edge that allows no wider tab is left
 /// without one.
 pub const MIN_TAB_MM: f64 = 0.5;
@@ -104,19 +109,37 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
     for (i, c) in net.cuts.iter().enumerate() {
         sides[c.edge].push(i);
     }
-    let mut next_owner = nfaces;
+    // Faces at each vertex, and the edge of each placed tab (owner nfaces + i), so that the
+    // clearance test can ignore what meets the tab's own edge at its endpoints.
+    let mut faces_at: Vec<Vec<usize>> = vec![Vec::new(); prep.mesh.positions.len()];
+    for (f, l) in prep.mesh.faces.iter().enumerate() {
+        for &v in l {
+            faces_at[v].push(f);
+        }
+    }
+    let mut tab_edge: Vec<usize> = Vec::new();
     for (edge, s) in sides.iter().enumerate() {
         if s.is_empty() {
             continue;
         }
-        // Preferred side: the longer face side first is arbitrary; use the first use, which is
-        // the lower face index, so the choice is deterministic.
+        let [u, v] = prep.topo.edges[edge].v;
+        let meets = |owner: usize| -> bool {
+            if owner < nfaces {
+                faces_at[u].contains(&owner) || faces_at[v].contains(&owner)
+            } else {
+                let ev = prep.topo.edges[tab_edge[owner - nfaces]].v;
+                ev.contains(&u) || ev.contains(&v)
+            }
+        };
+        // Sides in cut order (the lower face first), so the choice is deterministic.
         let mut placed = false;
-        let tries = SHRINK
-            .iter()
-            .enumerate()
-            .flat_map(|(k, f)| BASES.iter().map(move |b| (k, *f, *b)));
-        'outer: for (k, factor, (s0, s1)) in tries {
+        let tries = [true, false].into_iter().flat_map(|clear| {
+            SHRINK
+                .iter()
+                .enumerate()
+                .flat_map(move |(k, f)| BASES.iter().map(move |b| (clear, k, *f, *b)))
+        });
+        'outer: for (clear, k, factor, (s0, s1)) in tries {
             for &ci in s {
                 let c = &net.cuts[ci];
                 let (a, b) = (c.a.lerp(c.b, s0), c.a.lerp(c.b, s1));
@@ -131,11 +154,18 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
                 {
                     continue;
                 }
+                if clear
+                    && tris
+                        .iter()
+                        .any(|t| g.first_overlap_eps(*t, -TAB_CLEARANCE_MM, meets).is_some())
+                {
+                    continue;
+                }
                 let (piece, face) = (c.piece, c.face);
                 for t in tris {
-                    grids[piece].insert(next_owner, t);
+                    grids[piece].insert(nfaces + tab_edge.len(), t);
                 }
-                next_owner += 1;
+                tab_edge.push(edge);
                 net.pieces[piece].tabs.push(Tab {
                     edge,
                     face,
