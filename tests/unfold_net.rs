@@ -24,7 +24,11 @@ fn check_all(u: &Unfolding, what: &str) {
     assert_forest(&u.mesh, &u.net);
     assert_saddle_rule(&u.mesh, &u.net);
     let missing = assert_cuts(&u.mesh, &u.net);
-    assert_eq!(missing, u.tabs.missing, "{what}: missing tabs reported");
+    assert_eq!(
+        missing,
+        u.tabs.missing + u.tabs.short,
+        "{what}: missing tabs reported"
+    );
     let area = max_overlap_area(&u.net);
     assert!(area < MAX_SLIVER_MM2, "{what}: overlap area {area:e} mm^2");
     assert_eq!(u.overlaps, 0, "{what}: overlaps");

@@ -1,5 +1,6 @@
 //! `wovenfold sweep`: unfolds a grid of tiles in parallel and reports, per scheme and
-//! smoothing level, success rate, pieces, overlaps, missing tabs, weakest hinge and time.
+//! smoothing level, success rate (one piece, no overlap, every tab that has room placed),
+//! pieces, overlaps, missing tabs, edges too short for a tab, weakest hinge and time.
 
 use super::{CliError, CliResult};
 use clap::Args;
@@ -39,6 +40,7 @@ struct Row {
     pieces: usize,
     overlaps: usize,
     missing_tabs: usize,
+    short_edges: usize,
     min_hinge_mm: f64,
     seconds: f64,
     ok: bool,
@@ -97,6 +99,7 @@ pub fn run(c: SweepCmd) -> CliResult {
                 pieces,
                 overlaps: u.overlaps,
                 missing_tabs: u.tabs.missing,
+                short_edges: u.tabs.short,
                 min_hinge_mm: u.net.min_hinge().unwrap_or(0.0),
                 seconds,
                 ok: pieces == 1 && u.overlaps == 0 && u.tabs.missing == 0,
@@ -104,7 +107,7 @@ pub fn run(c: SweepCmd) -> CliResult {
         })
         .collect::<Result<_, CliError>>()?;
     println!(
-        "{:<7} {:>6} {:>6} {:>8} {:>10} {:>9} {:>13} {:>13} {:>10} {:>10}",
+        "{:<7} {:>6} {:>6} {:>8} {:>10} {:>9} {:>13} {:>12} {:>13} {:>10} {:>10}",
         "scheme",
         "smooth",
         "tiles",
@@ -112,6 +115,7 @@ pub fn run(c: SweepCmd) -> CliResult {
         "max pieces",
         "overlaps",
         "missing tabs",
+        "short edges",
         "min hinge mm",
         "mean ms",
         "max ms"
@@ -130,6 +134,7 @@ pub fn run(c: SweepCmd) -> CliResult {
             let maxp = g.iter().map(|r| r.pieces).max().unwrap_or(0);
             let ov: usize = g.iter().map(|r| r.overlaps).sum();
             let mt: usize = g.iter().map(|r| r.missing_tabs).sum();
+            let short: usize = g.iter().map(|r| r.short_edges).sum();
             let hinge = g
                 .iter()
                 .map(|r| r.min_hinge_mm)
@@ -137,7 +142,7 @@ pub fn run(c: SweepCmd) -> CliResult {
             let mean = g.iter().map(|r| r.seconds).sum::<f64>() / g.len() as f64 * 1e3;
             let max = g.iter().map(|r| r.seconds).fold(0.0, f64::max) * 1e3;
             println!(
-                "{:<7} {:>6} {:>6} {:>7.1}% {:>10} {:>9} {:>13} {:>13.2} {:>10.2} {:>10.2}",
+                "{:<7} {:>6} {:>6} {:>7.1}% {:>10} {:>9} {:>13} {:>12} {:>13.2} {:>10.2} {:>10.2}",
                 scheme.name(),
                 n,
                 g.len(),
@@ -145,13 +150,14 @@ pub fn run(c: SweepCmd) -> CliResult {
                 maxp,
                 ov,
                 mt,
+                short,
                 hinge,
                 mean,
                 max
             );
             groups.push(serde_json::json!({
                 "scheme": scheme.name(), "smooth": n, "tiles": g.len(), "success": ok,
-                "max_pieces": maxp, "overlaps": ov, "missing_tabs": mt,
+                "max_pieces": maxp, "overlaps": ov, "missing_tabs": mt, "short_edges": short,
                 "min_hinge_mm": hinge, "mean_ms": mean, "max_ms": max,
             }));
         }

@@ -72,7 +72,12 @@ pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
         "faces": u.mesh.faces.len(),
         "split_faces": u.split_faces.len(),
         "strategy": u.strategy,
-        "tabs": { "full": u.tabs.full, "shrunk": u.tabs.shrunk, "missing": u.tabs.missing },
+        "tabs": {
+            "full": u.tabs.full,
+            "shrunk": u.tabs.shrunk,
+            "missing": u.tabs.missing,
+            "too_short": u.tabs.short,
+        },
     });
     if let Some(s) = seconds {
         v["seconds"] = serde_json::json!(s);

@@ -44,8 +44,10 @@ pub struct TabReport {
     pub full: usize,
     /// Tabs placed shrunk or on part of their edge.
     pub shrunk: usize,
-    /// Cut edges left without a tab.
+    /// Cut edges long enough for a tab that got none (nothing fitted on either side).
     pub missing: usize,
+    /// Cut edges shorter than two [`MIN_TAB_MM`]: too short for any tab, so none is tried.
+    pub short: usize,
 }
 
 /// Triangles of a simple polygon (ear clipping).
@@ -123,6 +125,11 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
             continue;
         }
         let [u, v] = prep.topo.edges[edge].v;
+        let c0 = &net.cuts[s[0]];
+        if c0.a.distance(c0.b) < 2.0 * MIN_TAB_MM {
+            report.short += 1;
+            continue;
+        }
         let meets = |owner: usize| -> bool {
             if owner < nfaces {
                 faces_at[u].contains(&owner) || faces_at[v].contains(&owner)
