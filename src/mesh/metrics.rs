@@ -123,26 +123,7 @@ mod tests {
     use super::*;
 
     fn unit_cube() -> Mesh {
-        let p = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
-        let positions = vec![
-            p(0., 0., 0.),
-            p(1., 0., 0.),
-            p(1., 1., 0.),
-            p(0., 1., 0.),
-            p(0., 0., 1.),
-            p(1., 0., 1.),
-            p(1., 1., 1.),
-            p(0., 1., 1.),
-        ];
-        let faces = vec![
-            vec![0, 3, 2, 1],
-            vec![4, 5, 6, 7],
-            vec![0, 1, 5, 4],
-            vec![1, 2, 6, 5],
-            vec![2, 3, 7, 6],
-            vec![3, 0, 4, 7],
-        ];
-        Mesh::new(positions, faces)
+        Mesh::cube(1.0)
     }
 
     #[test]

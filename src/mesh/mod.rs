@@ -109,6 +109,25 @@ impl Mesh {
         }
     }
 
+    /// The axis-aligned cube `[0, edge]^3`: 8 vertices, 6 quads, outward-oriented.
+    pub fn cube(edge: f64) -> Self {
+        let positions = (0..8)
+            .map(|i| {
+                let (x, y) = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][i % 4];
+                DVec3::new(x, y, (i / 4) as f64) * edge
+            })
+            .collect();
+        let faces = vec![
+            vec![0, 3, 2, 1],
+            vec![4, 5, 6, 7],
+            vec![0, 1, 5, 4],
+            vec![1, 2, 6, 5],
+            vec![2, 3, 7, 6],
+            vec![3, 0, 4, 7],
+        ];
+        Self::new(positions, faces)
+    }
+
     /// Number of faces.
     pub fn face_count(&self) -> usize {
         self.faces.len()
