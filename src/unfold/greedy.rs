@@ -3,7 +3,7 @@
 //! overlaps and the saddle cut rule still holds; then leftover islands are retried until no
 //! merge succeeds. Restarts with other weightings (steepest-edge directions, flatness and
 //! length, random perturbation) run in parallel; the best fold set wins (fewest pieces, then
-//! shortest cut length). Deterministic for a given seed and restart count.
+//! fewest tab-less tight vertices, then shortest cut length). Deterministic for a given seed and restart count.
 
 use super::geom2::Rigid;
 use super::overlap::{Grid, OVERLAP_EPS_MM};
@@ -15,6 +15,9 @@ use rayon::prelude::*;
 /// (one piece per connected component). Fixed, so results do not depend on the thread count.
 const BATCH: usize = 4;
 
+/// Meshes with fewer faces than this run their restarts on one thread.
+const PARALLEL_FACES: usize = 200;
+
 /// The outcome of one search run.
 #[derive(Debug, Clone)]
 pub struct Outcome {
@@ -24,6 +27,9 @@ pub struct Outcome {
     pub pieces: usize,
     /// Total length of cut edges (mesh units).
     pub cut_length: f64,
+    /// Vertices left with one cut edge and a small angle defect, where no glue tab fits
+    /// ([`super::tile_net::tight_leaves`]).
+    pub tight: usize,
     /// Index of the restart that produced it.
     pub restart: usize,
 }
@@ -31,22 +37,28 @@ pub struct Outcome {
 /// Runs the general search with the options' seed and restart budget.
 pub fn search(prep: &Prepared, opts: &UnfoldOptions) -> Outcome {
     let lower = components(prep);
+    let defects = prep.mesh.angle_defects();
     let restarts = opts.restarts.max(1);
     let mut best: Option<Outcome> = None;
     let mut start = 0;
     while start < restarts {
         let end = (start + BATCH).min(restarts);
-        let batch: Vec<Outcome> = (start..end)
-            .into_par_iter()
-            .map(|r| {
-                let order = edge_order(prep, r, opts.seed);
-                run(prep, &order, r)
-            })
-            .collect();
+        let one = |r: usize| {
+            let order = edge_order(prep, r, opts.seed);
+            let mut o = run(prep, &order, r);
+            o.tight = super::tile_net::tight_leaves(prep, &o.fold, &defects);
+            o
+        };
+        // Threads cost more than they save on small meshes; the result is the same either way.
+        let batch: Vec<Outcome> = if prep.mesh.faces.len() < PARALLEL_FACES {
+            (start..end).map(one).collect()
+        } else {
+            (start..end).into_par_iter().map(one).collect()
+        };
         for o in batch {
             let better = match &best {
                 None => true,
-                Some(b) => (o.pieces, o.cut_length) < (b.pieces, b.cut_length),
+                Some(b) => (o.pieces, o.tight, o.cut_length) < (b.pieces, b.tight, b.cut_length),
             };
             if better {
                 best = Some(o);
@@ -251,6 +263,7 @@ fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
         fold,
         pieces,
         cut_length,
+        tight: 0,
         restart,
     }
 }

@@ -235,7 +235,7 @@ fn body_trees(prep: &Prepared, body: &[usize]) -> Vec<BodyTree> {
 /// Vertices with a single cut edge and an angle defect below [`CROWDED_DEFECT_DEG`]: the two
 /// sides of that cut leave the vertex at the defect angle, too close for a glue tab (a zero
 /// defect makes the cut a slit).
-fn tight_leaves(prep: &Prepared, fold: &[bool], defects: &[f64]) -> usize {
+pub fn tight_leaves(prep: &Prepared, fold: &[bool], defects: &[f64]) -> usize {
     let mut cuts = vec![0usize; prep.mesh.positions.len()];
     for (id, e) in prep.topo.edges.iter().enumerate() {
         if !fold[id] {
