@@ -300,3 +300,25 @@ fn sheets_command_writes_svg_and_pdf() {
     let o = wf(&["sheets", "--list"]);
     assert_eq!(o.status.code(), Some(0));
 }
+
+#[test]
+fn figures_are_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    for kind in ["strip", "tile"] {
+        let out = dir.path().join(format!("{kind}.svg"));
+        let o = wf(&[
+            "figure",
+            "--kind",
+            kind,
+            "--smooth",
+            "1",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(svg.contains("mm\""), "{kind}: no mm size");
+    }
+    let o = wf(&["figure", "--kind", "plan", "-o", "x.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+}

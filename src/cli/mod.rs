@@ -1,6 +1,7 @@
 //! Command definitions (clap derive) and dispatch.
 
 mod build;
+mod figure;
 mod sheets;
 mod sweep;
 mod tile;
@@ -58,6 +59,8 @@ pub enum Command {
     Sweep(sweep::SweepCmd),
     /// Lay a net out on laser-cut SVG sheets and a true-scale PDF.
     Sheets(sheets::SheetsCmd),
+    /// Draw the boundary curve (strip view) or the tiles as SVG.
+    Figure(figure::FigureCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -117,5 +120,6 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Unfold(c) => unfold::run(c),
         Command::Sweep(c) => sweep::run(c),
         Command::Sheets(c) => sheets::run(c),
+        Command::Figure(c) => figure::run(c),
     }
 }
