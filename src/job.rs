@@ -168,6 +168,9 @@ pub struct SheetsSection {
     /// Also write a PDF of the sheets.
     #[serde(default = "d_true")]
     pub pdf: bool,
+    /// Laser profiles: valley folds on mirrored back sheets, scored from the back.
+    #[serde(default)]
+    pub valleys_back: bool,
 }
 
 fn d_material() -> String {
@@ -192,6 +195,7 @@ impl Default for SheetsSection {
             profile: d_profile(),
             copies: d_copies(),
             pdf: true,
+            valleys_back: false,
         }
     }
 }

@@ -322,3 +322,47 @@ fn figures_are_drawn() {
     let o = wf(&["figure", "--kind", "plan", "-o", "x.svg"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn valleys_can_be_scored_from_the_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let (net, obj) = (dir.path().join("n.json"), dir.path().join("n.obj"));
+    assert_eq!(
+        wf(&[
+            "unfold",
+            "-o",
+            net.to_str().unwrap(),
+            "--obj",
+            obj.to_str().unwrap()
+        ])
+        .status
+        .code(),
+        Some(0)
+    );
+    let out = dir.path().join("s");
+    let o = wf(&[
+        "sheets",
+        net.to_str().unwrap(),
+        "--valleys-back",
+        "--no-pdf",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let front = std::fs::read_to_string(out.join("sheet-01.svg")).unwrap();
+    let back = std::fs::read_to_string(out.join("sheet-01-back.svg")).unwrap();
+    // The valley layer's paths moved to the back.
+    let count = |svg: &str| svg.matches("<path").count();
+    assert!(count(&back) > 0);
+    assert!(back.contains("BACK of sheet 1"));
+    let plain = dir.path().join("p");
+    wf(&[
+        "sheets",
+        net.to_str().unwrap(),
+        "--no-pdf",
+        "-o",
+        plain.to_str().unwrap(),
+    ]);
+    let whole = std::fs::read_to_string(plain.join("sheet-01.svg")).unwrap();
+    assert_eq!(count(&front) + count(&back), count(&whole));
+}

@@ -98,6 +98,7 @@ pub fn run(c: BuildCmd) -> CliResult {
                     format!("copies {} ({})", job.sheets.copies, job.sheets.material),
                 ],
                 pdf: job.sheets.pdf,
+                valleys_from_back: job.sheets.valleys_back,
             };
             let files = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
             files_made.extend(super::sheets::add_files(&mut out, &c.out, &files));

@@ -30,6 +30,10 @@ pub struct SheetsCmd {
     /// Do not write the PDF.
     #[arg(long)]
     pub no_pdf: bool,
+    /// Laser profiles: put valley folds on mirrored back sheets (sheet-NN-back.svg) to be
+    /// scored from the back, instead of on their own layer of the front.
+    #[arg(long)]
+    pub valleys_back: bool,
     /// List the available materials, sheets and profiles and exit.
     #[arg(long)]
     pub list: bool,
@@ -43,6 +47,11 @@ pub fn add_files(out: &mut OutputSet, dir: &Path, files: &SheetFiles) -> Vec<Str
     let mut names = Vec::new();
     for (i, svg) in files.svgs.iter().enumerate() {
         let name = format!("sheet-{:02}.svg", i + 1);
+        out.add(dir.join(&name), svg.clone());
+        names.push(name);
+    }
+    for (i, svg) in files.backs.iter().enumerate() {
+        let name = format!("sheet-{:02}-back.svg", i + 1);
         out.add(dir.join(&name), svg.clone());
         names.push(name);
     }
@@ -118,6 +127,7 @@ pub fn run(c: SheetsCmd) -> CliResult {
             format!("copies {}", c.copies),
         ],
         pdf: !c.no_pdf,
+        valleys_from_back: c.valleys_back,
     };
     let files = kit::make_sheets(&req).map_err(CliError::input)?;
     let mut out = OutputSet::new();

@@ -2,7 +2,7 @@
 //! PDF, in memory. The `sheets` command and the `build` job both call [`make_sheets`].
 
 use super::compose::{ComposeError, ComposeInput, ComposeOptions, ComposeReport, compose};
-use super::drawing::Operation;
+use super::drawing::{Anchor, Drawing, Operation, TextItem};
 use super::material::{Catalogue, MaterialError};
 use super::{pdf, svg};
 use crate::net::Net;
@@ -27,6 +27,9 @@ pub struct SheetsRequest {
     pub params_text: Vec<String>,
     /// Also render the PDF.
     pub pdf: bool,
+    /// Laser profiles: move valley folds to a mirrored back sheet per sheet, so they are scored
+    /// from the back (the operator turns the sheet over left to right).
+    pub valleys_from_back: bool,
 }
 
 /// The rendered sheets.
@@ -34,6 +37,8 @@ pub struct SheetsRequest {
 pub struct SheetFiles {
     /// One SVG document per sheet, in order.
     pub svgs: Vec<String>,
+    /// With `valleys_from_back`: the mirrored back of each sheet (valley folds only).
+    pub backs: Vec<String>,
     /// The PDF of all sheets, if requested.
     pub pdf: Option<Vec<u8>>,
     /// What composition did.
@@ -87,11 +92,18 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
         options: ComposeOptions::default(),
     };
     let comp = compose(&input)?;
-    let svgs = comp
-        .drawings
-        .iter()
-        .map(|d| svg::write_svg(d, &profile))
-        .collect();
+    let split = req.valleys_from_back && !profile.print;
+    let mut svgs = Vec::new();
+    let mut backs = Vec::new();
+    for (i, d) in comp.drawings.iter().enumerate() {
+        if split {
+            let (front, back) = valleys_to_back(d, i + 1);
+            svgs.push(svg::write_svg(&front, &profile));
+            backs.push(svg::write_svg(&back, &profile));
+        } else {
+            svgs.push(svg::write_svg(d, &profile));
+        }
+    }
     let pdf = req.pdf.then(|| {
         let colours = |op: Operation| hex_rgb(profile.colour(op));
         pdf::write_pdf_with(
@@ -105,10 +117,47 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
     });
     Ok(SheetFiles {
         svgs,
+        backs,
         pdf,
         report: comp.report,
         used: [material.name, sheet.name, profile.name],
     })
+}
+
+/// Splits a sheet into its front (without valley folds) and its back: the valley folds
+/// mirrored left to right (x -> width - x), so that after the sheet is turned over about its
+/// vertical centre line they fall on the folds, plus a note on the annotation layer.
+pub fn valleys_to_back(d: &Drawing, number: usize) -> (Drawing, Drawing) {
+    let mut front = d.clone();
+    front.paths.retain(|p| p.op != Operation::FoldValley);
+    let mut back = d.clone();
+    back.title = format!("{} (back of sheet {number})", d.title);
+    back.texts.clear();
+    back.paths = d
+        .paths
+        .iter()
+        .filter(|p| p.op == Operation::FoldValley)
+        .map(|p| {
+            let mut q = p.clone();
+            for pt in &mut q.points {
+                pt.x = d.width_mm - pt.x;
+            }
+            q
+        })
+        .collect();
+    back.texts.push(TextItem {
+        op: Operation::Annotation,
+        pos: glam::DVec2::new(10.0, d.height_mm - 6.0),
+        size_mm: 3.5,
+        rotate_deg: 0.0,
+        anchor: Anchor::Start,
+        text: format!(
+            "BACK of sheet {number}: valley scores. Turn the cut sheet over left to right, \
+             same corner at the origin."
+        ),
+        part: None,
+    });
+    (front, back)
 }
 
 /// The report as JSON (per-sheet utilisation, parts per sheet, notes).
@@ -135,6 +184,36 @@ pub fn report_json(files: &SheetFiles) -> serde_json::Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn valleys_move_to_a_mirrored_back() {
+        use crate::sheets::drawing::{LineStyle, PathItem};
+        let path = |op, x: f64| PathItem {
+            op,
+            points: vec![glam::DVec2::new(x, 5.0), glam::DVec2::new(x + 2.0, 5.0)],
+            closed: false,
+            filled: false,
+            style: LineStyle::Solid,
+            part: None,
+        };
+        let d = Drawing {
+            width_mm: 100.0,
+            height_mm: 50.0,
+            title: "t".into(),
+            profile: "boxes".into(),
+            paths: vec![
+                path(Operation::FoldValley, 10.0),
+                path(Operation::OuterCut, 0.0),
+            ],
+            texts: Vec::new(),
+        };
+        let (front, back) = valleys_to_back(&d, 1);
+        assert!(front.paths.iter().all(|p| p.op != Operation::FoldValley));
+        assert_eq!(front.paths.len(), 1);
+        assert_eq!(back.paths.len(), 1);
+        assert_eq!(back.paths[0].points[0].x, 90.0);
+        assert_eq!(back.paths[0].points[1].x, 88.0);
+    }
 
     #[test]
     fn hex_colours() {
