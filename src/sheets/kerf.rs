@@ -136,10 +136,7 @@ fn from_ring(ring: &[[f64; 2]]) -> Vec<DVec2> {
 }
 
 /// Twice the signed area (positive for counter-clockwise, y up).
-pub fn signed_area2(ring: &[DVec2]) -> f64 {
-    let n = ring.len();
-    (0..n).map(|i| ring[i].perp_dot(ring[(i + 1) % n])).sum()
-}
+pub use crate::unfold::geom2::signed_area2;
 
 impl Outline {
     /// Area (mm^2): the outer ring minus the holes.

@@ -83,6 +83,24 @@ pub fn signed_area2(poly: &[DVec2]) -> f64 {
     (0..n).map(|i| poly[i].perp_dot(poly[(i + 1) % n])).sum()
 }
 
+/// Area centroid of a simple polygon; the mean of its vertices when its area is zero (and the
+/// origin for an empty slice).
+pub fn centroid(poly: &[DVec2]) -> DVec2 {
+    let n = poly.len();
+    let (mut a, mut c) = (0.0, DVec2::ZERO);
+    for i in 0..n {
+        let (p, q) = (poly[i], poly[(i + 1) % n]);
+        let w = p.perp_dot(q);
+        a += w;
+        c += (p + q) * w;
+    }
+    if a != 0.0 {
+        c / (3.0 * a)
+    } else {
+        poly.iter().copied().sum::<DVec2>() / n.max(1) as f64
+    }
+}
+
 /// Exact orientation of (a, b, c): > 0 counter-clockwise, < 0 clockwise, 0 collinear.
 pub fn orient(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     robust::orient2d(
@@ -160,6 +178,17 @@ mod tests {
             assert!(((f[i] - f[j]).length() - (pts[i] - pts[j]).length()).abs() < 1e-15);
         }
         assert!(signed_area2(&f) > 0.0);
+    }
+
+    #[test]
+    fn centroid_of_an_l() {
+        let l: Vec<DVec2> = [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)]
+            .iter()
+            .map(|&(x, y)| DVec2::new(x, y))
+            .collect();
+        // Two unit squares at (0.5, 0.5) and (1.5, 0.5) plus one at (0.5, 1.5): mean of three.
+        assert!(centroid(&l).distance(DVec2::new(2.5 / 3.0, 2.5 / 3.0)) < 1e-15);
+        assert_eq!(centroid(&[DVec2::ONE, DVec2::ONE]), DVec2::ONE);
     }
 
     #[test]

@@ -9,24 +9,8 @@ use super::{
 use crate::net::FoldKind;
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use crate::sheets::nest::Placed;
+use crate::unfold::geom2::centroid;
 use glam::DVec2;
-
-/// Area-weighted centroid of a polygon (its vertex mean if degenerate).
-fn centroid(poly: &[DVec2]) -> DVec2 {
-    let n = poly.len();
-    let (mut a, mut c) = (0.0, DVec2::ZERO);
-    for i in 0..n {
-        let (p, q) = (poly[i], poly[(i + 1) % n]);
-        let w = p.perp_dot(q);
-        a += w;
-        c += (p + q) * w;
-    }
-    if a.abs() > 1e-12 {
-        c / (3.0 * a)
-    } else {
-        poly.iter().copied().sum::<DVec2>() / n.max(1) as f64
-    }
-}
 
 /// An edge label standing on `a -> b` at `m` (net coordinates, face on the left), upright on
 /// the sheet.

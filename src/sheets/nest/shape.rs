@@ -9,6 +9,7 @@
 use super::raster::Bitmap;
 use super::{NestError, Part};
 use crate::mesh::stl::triangulate_face;
+use crate::unfold::geom2::centroid;
 use crate::unfold::geom2::{convex_hull, signed_area2};
 use crate::unfold::overlap::{OVERLAP_EPS_MM, Tri, ccw};
 use glam::{DVec2, DVec3};
@@ -244,23 +245,6 @@ impl Oriented {
             centroid: centroid(&outline),
             raster,
         }
-    }
-}
-
-/// Area centroid of a simple polygon (its vertex mean when the area is zero).
-fn centroid(poly: &[DVec2]) -> DVec2 {
-    let n = poly.len();
-    let (mut a, mut c) = (0.0, DVec2::ZERO);
-    for i in 0..n {
-        let (p, q) = (poly[i], poly[(i + 1) % n]);
-        let w = p.perp_dot(q);
-        a += w;
-        c += (p + q) * w;
-    }
-    if a.abs() > 0.0 {
-        c / (3.0 * a)
-    } else {
-        poly.iter().copied().sum::<DVec2>() / n.max(1) as f64
     }
 }
 
