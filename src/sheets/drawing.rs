@@ -83,6 +83,26 @@ pub struct PathItem {
     pub part: Option<String>,
 }
 
+impl PathItem {
+    /// A path that belongs to no part (sheet furniture: footer, legend, reference bar).
+    pub fn sheet(
+        op: Operation,
+        points: Vec<DVec2>,
+        closed: bool,
+        filled: bool,
+        style: LineStyle,
+    ) -> Self {
+        Self {
+            op,
+            points,
+            closed,
+            filled,
+            style,
+            part: None,
+        }
+    }
+}
+
 /// Horizontal anchoring of a text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum Anchor {
@@ -109,6 +129,21 @@ pub struct TextItem {
     pub text: String,
     /// The part it belongs to, if any.
     pub part: Option<String>,
+}
+
+impl TextItem {
+    /// An upright note on the annotation layer that belongs to no part.
+    pub fn note(pos: DVec2, size_mm: f64, anchor: Anchor, text: &str) -> Self {
+        Self {
+            op: Operation::Annotation,
+            pos,
+            size_mm,
+            rotate_deg: 0.0,
+            anchor,
+            text: text.to_string(),
+            part: None,
+        }
+    }
 }
 
 /// One sheet (page) of the output.

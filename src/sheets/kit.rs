@@ -145,18 +145,15 @@ pub fn valleys_to_back(d: &Drawing, number: usize) -> (Drawing, Drawing) {
             q
         })
         .collect();
-    back.texts.push(TextItem {
-        op: Operation::Annotation,
-        pos: glam::DVec2::new(10.0, d.height_mm - 6.0),
-        size_mm: 3.5,
-        rotate_deg: 0.0,
-        anchor: Anchor::Start,
-        text: format!(
+    back.texts.push(TextItem::note(
+        glam::DVec2::new(10.0, d.height_mm - 6.0),
+        3.5,
+        Anchor::Start,
+        &format!(
             "BACK of sheet {number}: valley scores. Turn the cut sheet over left to right, \
              same corner at the origin."
         ),
-        part: None,
-    });
+    ));
     (front, back)
 }
 

@@ -56,26 +56,11 @@ fn path(
     style: LineStyle,
     op: Operation,
 ) -> PathItem {
-    PathItem {
-        op,
-        points,
-        closed,
-        filled,
-        style,
-        part: None,
-    }
+    PathItem::sheet(op, points, closed, filled, style)
 }
 
 fn text(pos: DVec2, size_mm: f64, anchor: Anchor, text: &str) -> TextItem {
-    TextItem {
-        op: Operation::Annotation,
-        pos,
-        size_mm,
-        rotate_deg: 0.0,
-        anchor,
-        text: text.to_string(),
-        part: None,
-    }
+    TextItem::note(pos, size_mm, anchor, text)
 }
 
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<DVec2> {

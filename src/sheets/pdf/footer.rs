@@ -81,33 +81,8 @@ fn style_for(op: Operation, paths: &[&PathItem]) -> LineStyle {
         })
 }
 
-fn item(
-    op: Operation,
-    points: Vec<DVec2>,
-    closed: bool,
-    filled: bool,
-    style: LineStyle,
-) -> PathItem {
-    PathItem {
-        op,
-        points,
-        closed,
-        filled,
-        style,
-        part: None,
-    }
-}
-
 fn label(pos: DVec2, s: &str) -> TextItem {
-    TextItem {
-        op: Operation::Annotation,
-        pos,
-        size_mm: FONT_MM,
-        rotate_deg: 0.0,
-        anchor: Anchor::Start,
-        text: s.into(),
-        part: None,
-    }
+    TextItem::note(pos, FONT_MM, Anchor::Start, s)
 }
 
 /// The furniture of page `page` (1-based) of `pages` for drawing `d`, with the legend when
@@ -135,7 +110,7 @@ pub fn furniture(
         .map(|p| p + DVec2::splat(CLEAR_MM))
         .unwrap_or(DVec2::new(INSET_MM, h - super::FOOTER_MM - b - CLEAR_MM));
     let (x0, y0) = (corner.x, corner.y);
-    paths.push(item(
+    paths.push(PathItem::sheet(
         Operation::Annotation,
         vec![
             DVec2::new(x0, y0),
@@ -171,8 +146,14 @@ pub fn furniture(
                 DVec2::new(x + SAMPLE_MM - 1.0, y - 1.0),
                 DVec2::new(x + 1.0, y - 1.0),
             ];
-            paths.push(item(op, r.to_vec(), true, true, LineStyle::Solid));
-            paths.push(item(
+            paths.push(PathItem::sheet(
+                op,
+                r.to_vec(),
+                true,
+                true,
+                LineStyle::Solid,
+            ));
+            paths.push(PathItem::sheet(
                 Operation::OuterCut,
                 r.to_vec(),
                 true,
@@ -181,7 +162,13 @@ pub fn furniture(
             ));
         } else {
             let pts = vec![DVec2::new(x, y), DVec2::new(x + SAMPLE_MM, y)];
-            paths.push(item(op, pts, false, false, style_for(op, all_paths)));
+            paths.push(PathItem::sheet(
+                op,
+                pts,
+                false,
+                false,
+                style_for(op, all_paths),
+            ));
         }
         texts.push(label(DVec2::new(x + SAMPLE_MM + 1.5, yb), name));
         x += SAMPLE_MM + 1.5 + text_width_mm(name, FONT_MM) + GAP_MM;
@@ -215,7 +202,7 @@ mod tests {
             texts: vec![],
         };
         // A part covering the lower left quarter: the box must go elsewhere.
-        d.paths.push(item(
+        d.paths.push(PathItem::sheet(
             Operation::OuterCut,
             vec![
                 DVec2::new(0.0, 150.0),
