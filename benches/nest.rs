@@ -3,12 +3,9 @@
 //! printed before the timings (the target is a ratio of at least 1.25).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use glam::DVec2;
-use i_overlay::core::fill_rule::FillRule;
-use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::float::single::SingleFloatOverlay;
 use std::hint::black_box;
 use std::time::Instant;
+use wovenfold::sheets::kerf::piece_outline;
 use wovenfold::sheets::nest::{NestOptions, Nesting, Part, nest, row_pack};
 use wovenfold::unfold::{UnfoldOptions, unfold};
 use wovenfold::{Scheme, Smoothing, Tile, TileParams};
@@ -20,21 +17,9 @@ fn net_part(params: &TileParams) -> (Part, usize) {
         .expect("unfold")
         .net;
     let piece = &net.pieces[0];
-    let polys: Vec<Vec<[f64; 2]>> = piece
-        .faces
-        .iter()
-        .map(|f| &f.polygon)
-        .chain(piece.tabs.iter().map(|t| &t.polygon))
-        .map(|p| p.iter().map(|q| [q.x, q.y]).collect())
-        .collect();
-    let none: Vec<Vec<[f64; 2]>> = Vec::new();
-    let united = polys.overlay(&none, OverlayRule::Subject, FillRule::NonZero);
     let part = Part {
         id: "net".into(),
-        outline: united[0][0]
-            .iter()
-            .map(|&[x, y]| DVec2::new(x, y))
-            .collect(),
+        outline: piece_outline(piece).expect("one region").outer,
     };
     (part, piece.faces.len())
 }

@@ -7,6 +7,7 @@ use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::float::single::SingleFloatOverlay;
 use i_overlay::i_shape::float::area::Area;
 use std::time::Instant;
+use wovenfold::sheets::kerf::piece_outline;
 use wovenfold::sheets::nest::{NestError, NestOptions, Nesting, Part, nest, row_pack};
 use wovenfold::unfold::{UnfoldOptions, unfold};
 use wovenfold::{Scheme, Smoothing, Tile, TileParams};
@@ -25,25 +26,11 @@ fn tile_parts(params: &TileParams, name: &str) -> Vec<Part> {
     net.pieces
         .iter()
         .map(|piece| {
-            let polys: Vec<Vec<[f64; 2]>> = piece
-                .faces
-                .iter()
-                .map(|f| &f.polygon)
-                .chain(piece.tabs.iter().map(|t| &t.polygon))
-                .map(|p| p.iter().map(|q| [q.x, q.y]).collect())
-                .collect();
-            let united = polys.overlay(
-                &Vec::<Vec<[f64; 2]>>::new(),
-                OverlayRule::Subject,
-                FillRule::NonZero,
-            );
-            assert_eq!(united.len(), 1, "a piece is one region");
+            // One region per piece (piece_outline reports a disconnected union as an error).
+            let outline = piece_outline(piece).expect("a piece is one region").outer;
             Part {
                 id: format!("{name}/piece-{}", piece.id),
-                outline: united[0][0]
-                    .iter()
-                    .map(|&[x, y]| DVec2::new(x, y))
-                    .collect(),
+                outline,
             }
         })
         .collect()

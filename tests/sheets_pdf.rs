@@ -4,12 +4,10 @@
 //! on A4 and renders the page with pdftoppm for a look.
 
 use glam::DVec2;
-use i_overlay::core::fill_rule::FillRule;
-use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::float::single::SingleFloatOverlay;
 use lopdf::{Document, Object};
 use wovenfold::net::FoldKind;
 use wovenfold::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
+use wovenfold::sheets::kerf::piece_outline;
 use wovenfold::sheets::nest::{NestOptions, nest};
 use wovenfold::sheets::pdf::{
     FOOTER_MM, PRINT_NOTE, PT_PER_MM, PdfOptions, write_pdf, write_pdf_with,
@@ -327,18 +325,7 @@ fn example_sheet() -> Drawing {
         .expect("unfold")
         .net;
     let piece = &net.pieces[0];
-    let polys: Vec<Vec<[f64; 2]>> = piece
-        .faces
-        .iter()
-        .map(|f| &f.polygon)
-        .chain(piece.tabs.iter().map(|t| &t.polygon))
-        .map(|p| p.iter().map(|q| [q.x, q.y]).collect())
-        .collect();
-    let none: Vec<Vec<[f64; 2]>> = Vec::new();
-    let outline: Vec<DVec2> = polys.overlay(&none, OverlayRule::Subject, FillRule::NonZero)[0][0]
-        .iter()
-        .map(|&[x, y]| DVec2::new(x, y))
-        .collect();
+    let outline: Vec<DVec2> = piece_outline(piece).expect("one region").outer;
     let (w, h, margin) = (210.0, 297.0, 10.0);
     let parts: Vec<_> = (0..2)
         .map(|i| wovenfold::sheets::nest::Part {
