@@ -184,7 +184,6 @@ impl<'m> Prepared<'m> {
             let mut queue = VecDeque::from([root]);
             while let Some(f) = queue.pop_front() {
                 let poly_f = placed[f].clone().expect("placed before queued");
-                piece.push((f, poly_f.clone()));
                 for (c, &e) in self.topo.face_edges[f].iter().enumerate() {
                     if !fold[e] {
                         continue;
@@ -198,6 +197,7 @@ impl<'m> Prepared<'m> {
                     placed[g] = Some(self.attach(f, &poly_f, c, g));
                     queue.push_back(g);
                 }
+                piece.push((f, poly_f));
             }
             pieces.push(piece);
         }
