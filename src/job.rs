@@ -4,10 +4,16 @@
 //! that name the key (serde `deny_unknown_fields`). The embedded default job is
 //! [`DEFAULT_JOB`] (`samples/default.toml`), printed by `wovenfold build --print-default`.
 //! Sections for weave layouts, assembly sheets and lofts will join as those stages land.
+//!
+//! A job read from a file ([`Job::load`]) remembers its folder: every path in it (a material
+//! file, catalogues, and the files later sections name) is relative to the job file, not to
+//! the current folder ([`Job::resolve`]). Errors name the key as `section.key`; the command
+//! line puts the job file's name in front.
 
 use crate::params::{ParamError, Part, Scheme, Smoothing, TileParams};
 use crate::unfold::{DEFAULT_RESTARTS, DEFAULT_SEED, DEFAULT_TAB_MM, UnfoldOptions};
 use serde::Deserialize;
+use std::path::{Path, PathBuf};
 
 /// The embedded default job.
 pub const DEFAULT_JOB: &str = include_str!("../samples/default.toml");
@@ -28,6 +34,9 @@ pub struct Job {
     /// Cut and print sheets.
     #[serde(default)]
     pub sheets: SheetsSection,
+    /// The folder of the job file (set by [`Job::load`]): relative paths in the job start here.
+    #[serde(skip)]
+    pub base_dir: Option<PathBuf>,
 }
 
 /// `[tile]`: the congruent woven tile.
@@ -171,6 +180,10 @@ pub struct SheetsSection {
     /// Laser profiles: valley folds on mirrored back sheets, scored from the back.
     #[serde(default)]
     pub valleys_back: bool,
+    /// Catalogue files (materials, sheets, profiles) merged over the built-in templates,
+    /// relative to the job file.
+    #[serde(default)]
+    pub catalogues: Vec<String>,
 }
 
 fn d_material() -> String {
@@ -196,6 +209,7 @@ impl Default for SheetsSection {
             copies: d_copies(),
             pdf: true,
             valleys_back: false,
+            catalogues: Vec::new(),
         }
     }
 }
@@ -212,22 +226,80 @@ pub enum JobError {
     /// A value is out of range.
     #[error("{0}")]
     Param(#[from] ParamError),
+    /// Two settings contradict each other.
+    #[error("{0}")]
+    Conflict(String),
+    /// The job file cannot be read.
+    #[error("cannot read the job: {0}")]
+    Io(String),
 }
 
 impl Job {
-    /// Parses and validates a job.
+    /// Reads, parses and validates a job file; relative paths in it are resolved against its
+    /// folder (see [`Job::resolve`]).
+    pub fn load(path: &Path) -> Result<Self, JobError> {
+        let bytes = std::fs::read(path).map_err(|e| JobError::Io(e.to_string()))?;
+        let text = String::from_utf8(bytes)
+            .map_err(|e| JobError::Toml(format!("the file is not UTF-8 text ({e})")))?;
+        let mut job = Self::parse(&text)?;
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+        job.base_dir = Some(dir.map_or_else(|| PathBuf::from("."), Path::to_path_buf));
+        Ok(job)
+    }
+
+    /// A path written in the job, as the program must open it: relative to the job file's
+    /// folder (an absolute path, or any path of a job without a file, stays as written).
+    pub fn resolve(&self, path: &str) -> PathBuf {
+        match &self.base_dir {
+            Some(dir) if Path::new(path).is_relative() => dir.join(path),
+            _ => PathBuf::from(path),
+        }
+    }
+
+    /// The `[sheets] material` value to look up: a material file relative to the job file
+    /// when there is one of that name, else the name itself.
+    pub fn material_arg(&self) -> String {
+        let m = &self.sheets.material;
+        let p = self.resolve(m);
+        if self.base_dir.is_some() && p.is_file() {
+            p.to_string_lossy().into_owned()
+        } else {
+            m.clone()
+        }
+    }
+
+    /// The `[sheets] catalogues` files, resolved.
+    pub fn catalogue_paths(&self) -> Vec<PathBuf> {
+        self.sheets
+            .catalogues
+            .iter()
+            .map(|c| self.resolve(c))
+            .collect()
+    }
+
+    /// Parses and validates a job (a leading byte order mark and CR or CR LF line endings are
+    /// accepted).
     pub fn parse(text: &str) -> Result<Self, JobError> {
+        let text = &*crate::text::normalize(text);
         let job: Job = toml::from_str(text).map_err(|e| {
-            // One line: toml's message plus the location.
-            let msg = e.message().to_string();
+            // One line: the location, the section, toml's message.
+            let msg = e.message().trim().replace('\n', " ");
             let at = e
                 .span()
                 .map(|s| {
-                    let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
-                    format!(" (line {line})")
+                    let before = &text[..s.start.min(text.len())];
+                    let line = before.matches('\n').count() + 1;
+                    let section = before
+                        .lines()
+                        .rev()
+                        .map(str::trim)
+                        .find(|l| l.starts_with('[') && l.contains(']'))
+                        .map(|l| format!(" in {}", &l[..=l.find(']').unwrap_or(0)]))
+                        .unwrap_or_default();
+                    format!("line {line}{section}: ")
                 })
                 .unwrap_or_default();
-            JobError::Toml(format!("job: {msg}{at}").replace('\n', " "))
+            JobError::Toml(format!("{at}{msg}"))
         })?;
         job.tile_params()?;
         job.parts()?;
@@ -237,7 +309,7 @@ impl Job {
             }
         }
         if !(job.net.tabs_mm.is_finite() && (0.0..=100.0).contains(&job.net.tabs_mm)) {
-            return Err(ParamError::new("net.tabs_mm", job.net.tabs_mm, "0..=100 (mm)").into());
+            return Err(ParamError::number("net.tabs_mm", job.net.tabs_mm, "0..=100 (mm)").into());
         }
         if job.net.restarts == 0 || job.net.restarts > 10_000 {
             return Err(ParamError::new("net.restarts", job.net.restarts, "1..=10000").into());
@@ -249,6 +321,13 @@ impl Job {
                 &format!("1..={MAX_COPIES}"),
             )
             .into());
+        }
+        if job.sheets.enabled && !job.net.enabled {
+            return Err(JobError::Conflict(
+                "net.enabled = false but sheets.enabled = true: the sheets are cut from the \
+                 net; set [sheets] enabled = false as well, or enable the net"
+                    .into(),
+            ));
         }
         Ok(job)
     }
@@ -334,6 +413,66 @@ mod tests {
         assert!(e.contains("both"), "{e}");
         let e = Job::parse("[tile]\nsmooth = 9\n").unwrap_err().to_string();
         assert!(e.contains("tile.smooth"), "{e}");
+        let e = Job::parse("[tile]\na = 1e308\n").unwrap_err().to_string();
+        assert_eq!(e, "tile.a = 1e308 is out of range: allowed 0 < a <= 1");
+        let e = Job::parse("[net]\ntabs_mm = 1e300\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("1e300") && e.len() < 80, "{e}");
+    }
+
+    #[test]
+    fn toml_errors_give_line_and_section() {
+        let e = Job::parse("# c\n[tile]\na = 0.7\nwidth = 0.2\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("line 4 in [tile]: "), "{e}");
+        assert!(e.contains("width") && !e.contains('\n'), "{e}");
+    }
+
+    #[test]
+    fn bom_and_cr_line_endings_are_read() {
+        let lf = "[tile]\na = 0.7\nb = 0.2\n";
+        for text in [
+            format!("\u{feff}{lf}"),
+            lf.replace('\n', "\r"),
+            lf.replace('\n', "\r\n"),
+        ] {
+            let j = Job::parse(&text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert_eq!((j.tile.a, j.tile.b), (0.7, 0.2), "{text:?}");
+        }
+    }
+
+    #[test]
+    fn a_disabled_net_with_sheets_is_a_conflict() {
+        let e = Job::parse("[net]\nenabled = false\n").unwrap_err();
+        assert!(matches!(e, JobError::Conflict(_)), "{e}");
+        assert!(e.to_string().contains("sheets.enabled"), "{e}");
+        let j = Job::parse("[net]\nenabled = false\n[sheets]\nenabled = false\n").unwrap();
+        assert!(!j.net.enabled && !j.sheets.enabled);
+    }
+
+    #[test]
+    fn paths_resolve_against_the_job_folder() {
+        let dir = tempfile::tempdir().unwrap();
+        let sub = dir.path().join("jobs");
+        std::fs::create_dir(&sub).unwrap();
+        std::fs::write(sub.join("mat.toml"), "x").unwrap();
+        let job = sub.join("j.toml");
+        std::fs::write(
+            &job,
+            "[sheets]\nmaterial = \"mat.toml\"\ncatalogues = [\"c.toml\", \"/abs/d.toml\"]\n",
+        )
+        .unwrap();
+        let j = Job::load(&job).unwrap();
+        assert_eq!(j.material_arg(), sub.join("mat.toml").to_string_lossy());
+        assert_eq!(
+            j.catalogue_paths(),
+            vec![sub.join("c.toml"), PathBuf::from("/abs/d.toml")]
+        );
+        // A name that is not a file beside the job stays a name.
+        let j = Job::parse("[sheets]\nmaterial = \"mat.toml\"\n").unwrap();
+        assert_eq!(j.material_arg(), "mat.toml");
     }
 }
 

@@ -15,7 +15,8 @@
 //!   closed, outward-oriented polygon meshes.
 //! - [`mesh`]: the polygon mesh type, its adjacency, measurements, validity checks, OBJ and STL.
 //! - [`job`]: the TOML job that drives `wovenfold build`.
-//! - [`output`]: atomic, deterministic file writing.
+//! - [`output`]: atomic, deterministic file writing (single files and whole kit folders).
+//! - [`text`]: text input normalisation (byte order mark, line endings) for the parsers.
 //!
 //! ## Conventions (units, orientation, tolerances)
 //!
@@ -39,6 +40,7 @@ pub mod output;
 pub mod params;
 pub mod preview;
 pub mod sheets;
+pub mod text;
 pub mod tile;
 pub mod tolerance;
 pub mod unfold;

@@ -12,6 +12,9 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+mod validate;
+pub use validate::{MAX_NET_COORD_MM, NetError, validate};
+
 /// Version of the net JSON schema.
 pub const NET_SCHEMA_VERSION: u32 = 1;
 
@@ -130,21 +133,12 @@ impl Net {
         serde_json::to_string_pretty(self).expect("a net always serialises")
     }
 
-    /// Parses a net from JSON, checking the schema name and version.
-    pub fn from_json(text: &str) -> Result<Self, String> {
-        let net: Net = serde_json::from_str(text).map_err(|e| format!("invalid net JSON: {e}"))?;
-        if net.schema != "wovenfold-net" {
-            return Err(format!(
-                "schema = {:?} is not a wovenfold net: expected \"wovenfold-net\"",
-                net.schema
-            ));
-        }
-        if net.version != NET_SCHEMA_VERSION {
-            return Err(format!(
-                "version = {} is not supported: expected {NET_SCHEMA_VERSION}",
-                net.version
-            ));
-        }
+    /// Parses a net from JSON and validates it ([`validate`]: schema, units, references,
+    /// coordinates, simple polygons) before anything is drawn from it.
+    pub fn from_json(text: &str) -> Result<Self, NetError> {
+        let text = crate::text::normalize(text);
+        let net: Net = serde_json::from_str(&text).map_err(|e| NetError::Json(e.to_string()))?;
+        validate(&net)?;
         Ok(net)
     }
 

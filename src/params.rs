@@ -20,6 +20,11 @@ pub const DEFAULT_SIZE_MM: f64 = 50.0;
 pub const MAX_SMOOTHING: u32 = 6;
 /// Largest accepted cell edge in mm (a 10 m cell is far beyond any sheet or bed).
 pub const MAX_SIZE_MM: f64 = 10_000.0;
+/// Smallest accepted cell edge in mm. Mesh files keep 9 decimals (1e-6 mm), so at 1 mm the
+/// shortest chord of the finest smoothing (about 0.011 mm) still keeps 4 significant digits;
+/// far below that the files are degenerate (`--size 1e-9` would write every vertex as 0), and
+/// no cutter or printer makes a sub-millimetre tile anyway.
+pub const MIN_SIZE_MM: f64 = 1.0;
 
 /// A parameter outside its allowed range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -34,12 +39,29 @@ pub struct ParamError {
 }
 
 impl ParamError {
-    pub(crate) fn new(name: &str, value: impl fmt::Display, allowed: &str) -> Self {
+    /// An error for `name = value`, allowed `allowed` (a range or set, in words).
+    pub fn new(name: &str, value: impl fmt::Display, allowed: &str) -> Self {
         Self {
             name: name.to_string(),
             value: value.to_string(),
             allowed: allowed.to_string(),
         }
+    }
+
+    /// Like [`ParamError::new`] for a number, shown short ([`show_number`]).
+    pub fn number(name: &str, value: f64, allowed: &str) -> Self {
+        Self::new(name, show_number(value), allowed)
+    }
+}
+
+/// A number as it should appear in a message: the shortest text that reads back as the same
+/// value, in exponent form from 1e9 up and below 1e-4 (`1e308`, `5e-324`, not 309 digits).
+pub fn show_number(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && a != 0.0 && !(1e-4..1e9).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -196,10 +218,10 @@ impl TileParams {
     /// Checks every field against its range.
     pub fn validate(&self) -> Result<(), ParamError> {
         if !(self.a.is_finite() && self.a > 0.0 && self.a <= 1.0) {
-            return Err(ParamError::new("a", self.a, "0 < a <= 1"));
+            return Err(ParamError::number("a", self.a, "0 < a <= 1"));
         }
         if !(self.b.is_finite() && (0.0..=1.0).contains(&self.b)) {
-            return Err(ParamError::new("b", self.b, "0 <= b <= 1"));
+            return Err(ParamError::number("b", self.b, "0 <= b <= 1"));
         }
         validate_size("size", self.size_mm)?;
         Smoothing::new(self.smoothing.scheme, self.smoothing.rounds)?;
@@ -207,13 +229,13 @@ impl TileParams {
     }
 }
 
-/// Checks a length in mm: finite, positive and at most [`MAX_SIZE_MM`].
+/// Checks a cell edge or mesh size in mm: finite, in [`MIN_SIZE_MM`]..=[`MAX_SIZE_MM`].
 pub fn validate_size(name: &str, mm: f64) -> Result<(), ParamError> {
-    if !(mm.is_finite() && mm > 0.0 && mm <= MAX_SIZE_MM) {
-        return Err(ParamError::new(
+    if !(mm.is_finite() && (MIN_SIZE_MM..=MAX_SIZE_MM).contains(&mm)) {
+        return Err(ParamError::number(
             name,
             mm,
-            &format!("0 < {name} <= {MAX_SIZE_MM} (mm)"),
+            &format!("{MIN_SIZE_MM} <= {name} <= {MAX_SIZE_MM} (mm)"),
         ));
     }
     Ok(())
@@ -241,6 +263,10 @@ mod tests {
         assert!(Smoothing::new(Scheme::Limit, MAX_SMOOTHING + 1).is_err());
         assert!(TileParams::new(0.5, 0.5, Smoothing::NONE, 0.0).is_err());
         assert!(TileParams::new(0.5, 0.5, Smoothing::NONE, -3.0).is_err());
+        for tiny_or_huge in [1e-9, 5e-324, 0.999, 10_000.5, 1e308] {
+            assert!(TileParams::new(0.5, 0.5, Smoothing::NONE, tiny_or_huge).is_err());
+        }
+        assert!(TileParams::new(0.5, 0.5, Smoothing::NONE, MIN_SIZE_MM).is_ok());
         assert_eq!(Scheme::parse("vertex").unwrap(), Scheme::Vertex);
         assert!(
             Scheme::parse("spline")
@@ -249,5 +275,18 @@ mod tests {
                 .contains("spline")
         );
         assert!(Part::parse("both").is_err());
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(show_number(1e308), "1e308");
+        assert_eq!(show_number(5e-324), "5e-324");
+        assert_eq!(show_number(-1e-3), "-0.001");
+        assert_eq!(show_number(0.8), "0.8");
+        assert_eq!(show_number(f64::NEG_INFINITY), "-inf");
+        assert_eq!(show_number(f64::NAN), "NaN");
+        assert_eq!(show_number(0.0), "0");
+        let e = TileParams::unit(1e308, 0.5).unwrap_err().to_string();
+        assert_eq!(e, "a = 1e308 is out of range: allowed 0 < a <= 1");
     }
 }

@@ -11,7 +11,7 @@ use wovenfold::net::{Net, NetFace, Piece};
 use wovenfold::sheets::compose::{
     ComposeError, ComposeInput, ComposeOptions, Composition, compose,
 };
-use wovenfold::sheets::kerf::{KerfError, point_segment_distance, signed_area2};
+use wovenfold::sheets::kerf::{point_segment_distance, signed_area2};
 use wovenfold::sheets::material::{Catalogue, MaterialError};
 use wovenfold::sheets::svg::write_svg;
 use wovenfold::unfold::{UnfoldOptions, unfold};
@@ -397,8 +397,10 @@ fn sliver_net() -> Net {
     n
 }
 
+/// A feature thinner than the kerf (a 0.3 mm strip at kerf 0.5) is cut, not refused: the
+/// beam runs around it (kerf::tests covers notches and holes narrower than the kerf).
 #[test]
-fn kerf_larger_than_the_smallest_feature_is_an_error() {
+fn features_thinner_than_the_kerf_are_cut() {
     let mut c = Catalogue::builtin();
     let file = tempfile::NamedTempFile::new().unwrap();
     std::fs::write(
@@ -416,18 +418,22 @@ fn kerf_larger_than_the_smallest_feature_is_an_error() {
         "boxes",
     );
     inp.material = m;
-    let e = compose(&inp).unwrap_err();
+    let comp = compose(&inp).unwrap();
+    assert_eq!(comp.report.kerf_mm, 0.5);
+    let raw = wovenfold::sheets::kerf::piece_outline(&sliver_net().pieces[0]).unwrap();
+    let cut = wovenfold::sheets::kerf::compensate(&raw, 0.5)
+        .unwrap()
+        .outline;
+    let top = cut
+        .outer
+        .iter()
+        .map(|p| p.y)
+        .fold(f64::NEG_INFINITY, f64::max);
     assert!(
-        matches!(&e, ComposeError::Kerf { source: KerfError::KerfTooLarge { kerf_mm, feature_mm, .. }, .. }
-            if *kerf_mm == 0.5 && (feature_mm - 0.3).abs() < 1e-6),
-        "{e:?}"
+        (top - 20.55).abs() < 1e-6,
+        "the strip keeps its 0.3 mm: top {top}"
     );
-    let msg = e.to_string();
-    assert!(
-        msg.contains("0.5 mm") && msg.contains("0.3000 mm") && msg.contains("sliver"),
-        "{msg}"
-    );
-    // The same net at the card's 0.1 mm kerf is fine.
+    // The same net at the card's 0.1 mm kerf is fine too.
     let inp = input(
         vec![("sliver".into(), sliver_net(), 1)],
         "cardstock-300gsm",

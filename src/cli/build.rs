@@ -1,49 +1,71 @@
 //! `wovenfold build`: runs a job (the embedded default when no file is given).
 
 use super::tile::{encode_mesh, mesh_header, stats_json};
-use super::{CliError, CliResult, read_text};
+use super::{CliError, CliResult};
 use clap::Args;
 use std::path::PathBuf;
 use wovenfold::job::{DEFAULT_JOB, Job};
 use wovenfold::mesh::obj;
-use wovenfold::output::OutputSet;
+use wovenfold::output::KitWriter;
+use wovenfold::sheets::kit::SheetsError;
+use wovenfold::sheets::material::MaterialError;
 use wovenfold::{Part, Tile, unfold};
 
 #[derive(Debug, Args)]
 pub struct BuildCmd {
     /// The job file (TOML). Without it, the embedded default job runs.
     pub job: Option<PathBuf>,
-    /// Output directory.
+    /// Output directory. It is replaced as a whole: a failed run leaves it as it was, a later
+    /// run leaves none of an earlier run's files behind.
     #[arg(short = 'o', long, default_value = "wovenfold-out")]
     pub out: PathBuf,
     /// Print the embedded default job and exit.
     #[arg(long)]
     pub print_default: bool,
+    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept).
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// A sheets error from a job, naming the job's key instead of a command-line flag.
+fn job_sheets_error(e: SheetsError) -> String {
+    match &e {
+        SheetsError::Material(MaterialError::Unknown { kind, .. }) => {
+            format!("sheets.{kind}: {e}")
+        }
+        SheetsError::Material(MaterialError::Invalid { file, .. }) if file.starts_with("--") => {
+            let text = e.to_string();
+            let rest = text.strip_prefix(file.as_str()).unwrap_or(&text);
+            format!("sheets.{}{rest}", file.trim_start_matches('-'))
+        }
+        _ => e.to_string(),
+    }
 }
 
 pub fn run(c: BuildCmd) -> CliResult {
     if c.print_default {
-        print!("{DEFAULT_JOB}");
+        super::print::out(DEFAULT_JOB)?;
         return Ok(0);
     }
     let (job, source) = match &c.job {
         Some(p) => (
-            Job::parse(&read_text(p)?)
-                .map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
+            Job::load(p).map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
             p.display().to_string(),
         ),
         None => (Job::default_job(), "embedded default job".to_string()),
     };
-    let params = job.tile_params().map_err(CliError::input)?;
-    let tile = Tile::new(&params).map_err(CliError::input)?;
-    let mut out = OutputSet::new();
+    // From here on every error is about the job: name its file.
+    let in_job = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
+    let params = job.tile_params().map_err(|e| in_job(&e))?;
+    let tile = Tile::new(&params).map_err(|e| in_job(&e))?;
+    let mut out = KitWriter::new(&c.out).force(c.force);
     let mut files: Vec<String> = Vec::new();
-    let mut add = |out: &mut OutputSet, name: String, bytes: Vec<u8>| {
+    let mut add = |out: &mut KitWriter, name: String, bytes: Vec<u8>| {
         files.push(name.clone());
-        out.add(c.out.join(&name), bytes);
+        out.add(&name, bytes);
     };
     let mut parts_json = Vec::new();
-    for part in job.parts().map_err(CliError::input)? {
+    for part in job.parts().map_err(|e| in_job(&e))? {
         let meshes = tile.part_mm(part);
         for fmt in &job.output.formats {
             let name = format!("{}.{fmt}", part.name());
@@ -61,7 +83,7 @@ pub fn run(c: BuildCmd) -> CliResult {
     let mut files_made: Vec<String> = Vec::new();
     if job.net.enabled {
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
-        let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(CliError::input)?;
+        let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(|e| in_job(&e))?;
         if u.overlaps > 0 {
             return Err(CliError::failed(format!(
                 "the net has {} overlapping pairs; nothing was written",
@@ -85,10 +107,10 @@ pub fn run(c: BuildCmd) -> CliResult {
             let p = &params;
             let req = wovenfold::sheets::kit::SheetsRequest {
                 nets: vec![("tile".into(), u.net.clone(), job.sheets.copies)],
-                material: job.sheets.material.clone(),
+                material: job.material_arg(),
                 sheet: job.sheets.sheet.clone(),
                 profile: job.sheets.profile.clone(),
-                catalogues: Vec::new(),
+                catalogues: job.catalogue_paths(),
                 title: format!("wovenfold tile a={} b={}", p.a, p.b),
                 params_text: vec![
                     format!(
@@ -100,7 +122,8 @@ pub fn run(c: BuildCmd) -> CliResult {
                 pdf: job.sheets.pdf,
                 valleys_from_back: job.sheets.valleys_back,
             };
-            let files = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
+            let files = wovenfold::sheets::kit::make_sheets(&req)
+                .map_err(|e| in_job(&job_sheets_error(e)))?;
             files_made.extend(super::sheets::add_files(&mut out, &c.out, &files));
             sheets_json = wovenfold::sheets::kit::report_json(&files);
         }
@@ -118,8 +141,12 @@ pub fn run(c: BuildCmd) -> CliResult {
         "files": files.iter().chain(files_made.iter()).collect::<Vec<_>>(),
     });
     let text = serde_json::to_string_pretty(&summary).expect("summary serialises") + "\n";
-    out.add(c.out.join("summary.json"), text);
-    let written = out.commit().map_err(CliError::failed)?;
-    println!("wrote {} files to {}", written.len(), c.out.display());
+    out.add("summary.json", text);
+    let written = out.commit().map_err(CliError::write)?;
+    super::print::outln(format!(
+        "wrote {} files to {}",
+        written.files.len(),
+        c.out.display()
+    ))?;
     Ok(0)
 }

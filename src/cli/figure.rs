@@ -32,6 +32,6 @@ pub fn run(c: FigureCmd) -> CliResult {
             )));
         }
     };
-    write_atomic(&c.output, svg.as_bytes()).map_err(CliError::failed)?;
+    write_atomic(&c.output, svg.as_bytes()).map_err(CliError::write)?;
     Ok(0)
 }

@@ -1,13 +1,15 @@
 //! Command definitions (clap derive) and dispatch.
 
+pub mod args;
 mod build;
 mod figure;
+pub mod print;
 mod sheets;
 mod sweep;
 mod tile;
 mod unfold;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use wovenfold::params::{self, Part, Scheme, Smoothing, TileParams};
 
 /// An error with its exit code (2 for bad input, 1 for a failure of the work itself).
@@ -31,6 +33,45 @@ impl CliError {
         Self {
             code: 1,
             message: e.to_string(),
+        }
+    }
+
+    /// A file or folder could not be written (a full disk, a folder in the way): exit code 2,
+    /// like any other problem on the user's side.
+    pub fn write(e: impl std::fmt::Display) -> Self {
+        Self::input(e)
+    }
+}
+
+/// Parses the command line. Help and version go to standard output; a usage error is one line
+/// on standard error. `Err` carries the exit code.
+pub fn parse(argv: &[String]) -> Result<Cli, i32> {
+    use clap::error::ErrorKind;
+    let cmd = args::harden(Cli::command());
+    let e = match cmd.clone().try_get_matches_from(argv) {
+        Ok(m) => match Cli::from_arg_matches(&m) {
+            Ok(cli) => return Ok(cli),
+            Err(e) => e,
+        },
+        Err(e) => e,
+    };
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            match print::out(&e.render().to_string()) {
+                Ok(()) => Err(0),
+                Err(w) => {
+                    print::err_line(&format!("wovenfold: {}", w.message));
+                    Err(w.code)
+                }
+            }
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            print::err_line(&e.render().to_string());
+            Err(2)
+        }
+        _ => {
+            print::err_line(&format!("wovenfold: {}", args::one_line(&e, &cmd, argv)));
+            Err(2)
         }
     }
 }
@@ -73,7 +114,8 @@ pub struct TileArgs {
     #[arg(long, default_value_t = params::DEFAULT_B, allow_negative_numbers = true)]
     pub b: f64,
     /// Smoothing rounds (0..=6; each round doubles the curve's point count).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0,
+          value_parser = args::ranged::<u32>(0, params::MAX_SMOOTHING as i128))]
     pub smooth: u32,
     /// Smoothing scheme: corner, vertex or limit (the authors' generator).
     #[arg(long, default_value = "limit")]

@@ -4,7 +4,7 @@ use super::{CliError, CliResult, read_text};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use wovenfold::net::Net;
-use wovenfold::output::OutputSet;
+use wovenfold::output::KitWriter;
 use wovenfold::sheets::kit::{self, SheetFiles, SheetsRequest};
 use wovenfold::sheets::material::Catalogue;
 
@@ -18,8 +18,9 @@ pub struct SheetsCmd {
     /// Sheet: A4, Letter, A3, bed-600x400, bed-300x200, ... or WxH in mm.
     #[arg(long, default_value = "A4")]
     pub sheet: String,
-    /// Copies of the net.
-    #[arg(long, default_value_t = 1)]
+    /// Copies of the net (1..=1000).
+    #[arg(long, default_value_t = 1,
+          value_parser = super::args::ranged::<usize>(1, wovenfold::job::MAX_COPIES as i128))]
     pub copies: usize,
     /// Colour profile: boxes, bureau, print, ...
     #[arg(long, default_value = "boxes")]
@@ -37,13 +38,17 @@ pub struct SheetsCmd {
     /// List the available materials, sheets and profiles and exit.
     #[arg(long)]
     pub list: bool,
-    /// Output directory (sheet-01.svg ..., sheets.pdf).
+    /// Output directory (sheet-01.svg ..., sheets.pdf). It is replaced as a whole: a later run
+    /// leaves none of an earlier run's sheets behind.
     #[arg(short = 'o', long, default_value = "sheets")]
     pub out: PathBuf,
+    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept).
+    #[arg(long)]
+    pub force: bool,
 }
 
-/// Adds the rendered sheets to an output set under `dir`; returns the file names.
-pub fn add_files(out: &mut OutputSet, dir: &Path, files: &SheetFiles) -> Vec<String> {
+/// Adds the rendered sheets to a kit (`dir` is the kit's folder); returns the file names.
+pub fn add_files(out: &mut KitWriter, dir: &Path, files: &SheetFiles) -> Vec<String> {
     let mut names = Vec::new();
     for (i, svg) in files.svgs.iter().enumerate() {
         let name = format!("sheet-{:02}.svg", i + 1);
@@ -78,26 +83,27 @@ fn list(catalogues: &[PathBuf]) -> CliResult {
     for f in catalogues {
         cat.merge_file(f).map_err(CliError::input)?;
     }
-    println!("materials:");
+    let mut text = String::from("materials:\n");
     for (n, m) in &cat.materials {
-        println!(
-            "  {n:<22} kerf {} mm, {} folds, tabs {} mm",
+        text.push_str(&format!(
+            "  {n:<22} kerf {} mm, {} folds, tabs {} mm\n",
             m.kerf_mm,
             m.fold.name(),
             m.tab_mm
-        );
+        ));
     }
-    println!("sheets:");
+    text.push_str("sheets:\n");
     for (n, s) in &cat.sheets {
-        println!(
-            "  {n:<22} {} x {} mm, margin {} mm",
+        text.push_str(&format!(
+            "  {n:<22} {} x {} mm, margin {} mm\n",
             s.width_mm, s.height_mm, s.margin_mm
-        );
+        ));
     }
-    println!("profiles:");
+    text.push_str("profiles:\n");
     for (n, p) in &cat.profiles {
-        println!("  {n:<22} {}", p.description);
+        text.push_str(&format!("  {n:<22} {}\n", p.description));
     }
+    super::print::out(&text)?;
     Ok(0)
 }
 
@@ -130,9 +136,9 @@ pub fn run(c: SheetsCmd) -> CliResult {
         valleys_from_back: c.valleys_back,
     };
     let files = kit::make_sheets(&req).map_err(CliError::input)?;
-    let mut out = OutputSet::new();
+    let mut out = KitWriter::new(&c.out).force(c.force);
     add_files(&mut out, &c.out, &files);
-    out.commit().map_err(CliError::failed)?;
-    println!("{}", kit::report_json(&files));
+    out.commit().map_err(CliError::write)?;
+    super::print::outln(kit::report_json(&files))?;
     Ok(0)
 }

@@ -15,7 +15,8 @@ use wovenfold::{Scheme, Smoothing, Tile, TileParams};
 #[derive(Debug, Args)]
 pub struct SweepCmd {
     /// Highest smoothing level swept (0..=6).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 4,
+          value_parser = super::args::ranged::<u32>(0, MAX_SMOOTHING as i128))]
     pub max_smooth: u32,
     /// Step of a (from 0.5 to 1.0).
     #[arg(long, default_value_t = 0.05)]
@@ -65,6 +66,7 @@ pub fn run(c: SweepCmd) -> CliResult {
             )));
         }
     }
+    wovenfold::params::validate_size("size", c.size).map_err(CliError::input)?;
     let mut jobs = Vec::new();
     for n in 0..=c.max_smooth {
         for scheme in Scheme::ALL {
@@ -106,7 +108,7 @@ pub fn run(c: SweepCmd) -> CliResult {
             })
         })
         .collect::<Result<_, CliError>>()?;
-    println!(
+    let mut table = format!(
         "{:<7} {:>6} {:>6} {:>8} {:>10} {:>9} {:>13} {:>12} {:>13} {:>10} {:>10}",
         "scheme",
         "smooth",
@@ -120,6 +122,7 @@ pub fn run(c: SweepCmd) -> CliResult {
         "mean ms",
         "max ms"
     );
+    table.push('\n');
     let mut groups = Vec::new();
     for n in 0..=c.max_smooth {
         for scheme in Scheme::ALL {
@@ -141,7 +144,7 @@ pub fn run(c: SweepCmd) -> CliResult {
                 .fold(f64::INFINITY, f64::min);
             let mean = g.iter().map(|r| r.seconds).sum::<f64>() / g.len() as f64 * 1e3;
             let max = g.iter().map(|r| r.seconds).fold(0.0, f64::max) * 1e3;
-            println!(
+            table.push_str(&format!(
                 "{:<7} {:>6} {:>6} {:>7.1}% {:>10} {:>9} {:>13} {:>12} {:>13.2} {:>10.2} {:>10.2}",
                 scheme.name(),
                 n,
@@ -154,7 +157,8 @@ pub fn run(c: SweepCmd) -> CliResult {
                 hinge,
                 mean,
                 max
-            );
+            ));
+            table.push('\n');
             groups.push(serde_json::json!({
                 "scheme": scheme.name(), "smooth": n, "tiles": g.len(), "success": ok,
                 "max_pieces": maxp, "overlaps": ov, "missing_tabs": mt, "short_edges": short,
@@ -163,14 +167,15 @@ pub fn run(c: SweepCmd) -> CliResult {
         }
     }
     let summary = serde_json::json!({ "size_mm": size, "groups": groups });
-    println!("{summary}");
+    // The file first: a closed standard output must not cost the results.
     if let Some(path) = &c.json {
         let all = serde_json::json!({ "summary": summary, "tiles": rows });
         write_atomic(
             path,
             serde_json::to_string_pretty(&all).expect("json").as_bytes(),
         )
-        .map_err(CliError::failed)?;
+        .map_err(CliError::write)?;
     }
+    super::print::out(&format!("{table}{summary}\n"))?;
     Ok(0)
 }

@@ -1,5 +1,6 @@
 //! `wovenfold tile` and `wovenfold check`.
 
+use super::print::outln;
 use super::{CliError, CliResult, TileArgs, extension, parse_part};
 use clap::Args;
 use std::path::PathBuf;
@@ -92,10 +93,10 @@ pub fn run(c: TileCmd) -> CliResult {
     let meshes = tile.part_mm(part);
     if let Some(out) = &c.output {
         let bytes = encode_mesh(out, &meshes, &mesh_header(&tile, part))?;
-        write_atomic(out, &bytes).map_err(CliError::failed)?;
+        write_atomic(out, &bytes).map_err(CliError::write)?;
     }
     if c.stats {
-        println!("{}", stats_json(&tile, part, &meshes));
+        outln(stats_json(&tile, part, &meshes))?;
     }
     Ok(0)
 }
@@ -124,12 +125,9 @@ pub fn run_check(c: CheckCmd) -> CliResult {
         planarity_rel: c.planarity,
     });
     if c.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("report serialises")
-        );
+        outln(serde_json::to_string_pretty(&report).expect("report serialises"))?;
     } else {
-        println!("{}", report.summary());
+        outln(report.summary())?;
     }
     Ok(if report.is_clean() { 0 } else { 1 })
 }

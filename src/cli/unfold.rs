@@ -24,10 +24,12 @@ pub struct UnfoldCmd {
     #[arg(long, default_value_t = unfold::DEFAULT_TAB_MM, allow_negative_numbers = true)]
     pub tabs: f64,
     /// Seed of the randomised general search.
-    #[arg(long, default_value_t = unfold::DEFAULT_SEED)]
+    #[arg(long, default_value_t = unfold::DEFAULT_SEED,
+          value_parser = super::args::ranged::<u64>(0, u64::MAX as i128))]
     pub seed: u64,
-    /// Restarts of the general search (its budget).
-    #[arg(long, default_value_t = unfold::DEFAULT_RESTARTS)]
+    /// Restarts of the general search (its budget, 1..=10000).
+    #[arg(long, default_value_t = unfold::DEFAULT_RESTARTS,
+          value_parser = super::args::ranged::<usize>(1, 10_000))]
     pub restarts: usize,
     /// The net as JSON.
     #[arg(short = 'o', long)]
@@ -85,22 +87,33 @@ pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
     v
 }
 
-/// Reads an OBJ mesh and scales it so that its largest side is `size` mm (if given).
+/// Reads an OBJ mesh and scales it so that its largest side is `size` mm (if given). Without
+/// `--size` the file's units are taken as mm, and its largest side must be a size a net can
+/// have (the same range as `--size`).
 pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliError> {
+    if let Some(size) = size {
+        validate_size("size", size).map_err(CliError::input)?;
+    }
     let mesh = obj::read_obj(path).map_err(CliError::input)?;
-    let Some(size) = size else {
-        return Ok(mesh);
-    };
-    validate_size("size", size).map_err(CliError::input)?;
     let (lo, hi) = mesh
         .bounds()
         .ok_or_else(|| CliError::input("the mesh has no vertices"))?;
     let extent = (hi - lo).max_element();
-    if extent.is_nan() || extent <= 0.0 {
-        return Err(CliError::input(
-            "the mesh has zero extent and cannot be scaled",
-        ));
+    if !(extent.is_finite() && extent > 0.0) {
+        return Err(CliError::input(format!(
+            "{}: the mesh has zero extent and cannot be unfolded",
+            path.display()
+        )));
     }
+    let Some(size) = size else {
+        validate_size("mesh size", extent).map_err(|e| {
+            CliError::input(format!(
+                "{}: {e}; the file's units are taken as mm: give --size MM to scale it",
+                path.display()
+            ))
+        })?;
+        return Ok(mesh);
+    };
     Ok(mesh.scaled(size / extent))
 }
 
@@ -141,7 +154,7 @@ pub fn run(c: UnfoldCmd) -> CliResult {
     if let Some(svg) = &c.svg {
         out.add(svg, wovenfold::preview::net_svg(&u.net, &title));
     }
-    out.commit().map_err(CliError::failed)?;
-    println!("{}", summary_json(&u, Some(seconds)));
+    out.commit().map_err(CliError::write)?;
+    super::print::outln(summary_json(&u, Some(seconds)))?;
     Ok(if u.overlaps == 0 { 0 } else { 1 })
 }

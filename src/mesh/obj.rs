@@ -23,6 +23,11 @@
 //! vertex count of every face with file line numbers as evidence, and hands `tobj` only the
 //! `v` records and faces rewritten with absolute position indices.
 //!
+//! Before that the text is normalised ([`crate::text::normalize`]): a UTF-8 byte order mark
+//! is dropped and CR LF or lone CR line endings read as LF, so files from any editor parse the
+//! same. Coordinates must be finite and within [`MAX_COORDINATE`] (a number too large for f64
+//! reads as out of range, not as a mesh with infinite areas).
+//!
 //! # Writing
 //!
 //! [`write_obj`] produces deterministic text: fixed 9-decimal coordinates, one `o` block per
@@ -31,6 +36,12 @@
 use super::Mesh;
 use std::fmt::Write as _;
 use std::path::Path;
+
+/// Largest coordinate magnitude accepted in an OBJ file, in the file's units. Far beyond any
+/// real model in any unit (1e12 mm is a million km), it keeps squared lengths, areas and
+/// volumes (up to 1e36) far from f64 overflow, so every measurement of a mesh that was read is
+/// finite.
+pub const MAX_COORDINATE: f64 = 1e12;
 
 /// Why an OBJ file could not be read. Every variant names the file (`path`, `"<string>"` for
 /// [`read_obj_str`]) and carries the evidence; line numbers are 1-based, face and vertex numbers
@@ -76,7 +87,7 @@ pub enum ObjError {
         /// The number of vertices in the file.
         vertices: usize,
     },
-    /// A vertex has a NaN or infinite coordinate.
+    /// A vertex has a NaN coordinate (an infinite one is [`ObjError::OutOfRange`]).
     #[error(
         "{path}: vertex {vertex} (line {line}) has a non-finite coordinate ({}, {}, {})",
         position[0],
@@ -92,6 +103,21 @@ pub enum ObjError {
         line: usize,
         /// The coordinates as read.
         position: [f64; 3],
+    },
+    /// A vertex has a coordinate beyond [`MAX_COORDINATE`] (or too large for f64 at all).
+    #[error(
+        "{path}: vertex {vertex} (line {line}) has coordinate {value}, out of range: allowed \
+         -1e12 <= coordinate <= 1e12"
+    )]
+    OutOfRange {
+        /// The file.
+        path: String,
+        /// The vertex (0-based).
+        vertex: usize,
+        /// The line of the vertex record (1-based).
+        line: usize,
+        /// The coordinate, shown short (`1e308`, `inf` for an overflow).
+        value: String,
     },
     /// A face has fewer than three vertices.
     #[error("{path}: face {face} (line {line}) has {count} vertices, at least 3 are needed")]
@@ -328,7 +354,8 @@ fn prepare(text: &str, path: &str) -> Result<Prepared, ObjError> {
 
 /// Parses OBJ text; `path` is only used in error messages.
 fn parse(text: &str, path: &str) -> Result<Mesh, ObjError> {
-    let prepared = prepare(text, path)?;
+    let text = crate::text::normalize(text);
+    let prepared = prepare(&text, path)?;
     let parse_err = |message: String| ObjError::Parse {
         path: path.to_owned(),
         message,
@@ -393,12 +420,27 @@ fn parse(text: &str, path: &str) -> Result<Mesh, ObjError> {
     if faces.iter().flatten().any(|&v| v >= n) {
         return Err(parse_err("tobj returned an index out of range".to_owned()));
     }
-    if let Some((vertex, p)) = positions.iter().enumerate().find(|(_, p)| !p.is_finite()) {
+    if let Some((vertex, p)) = positions.iter().enumerate().find(|(_, p)| p.is_nan()) {
         return Err(ObjError::NonFinite {
             path: path.to_owned(),
             vertex,
             line: prepared.vertex_lines[vertex],
             position: p.to_array(),
+        });
+    }
+    // NaN is gone; an infinity (an overflowing literal such as 1e400) is beyond any bound.
+    let beyond = |x: f64| x.abs() > MAX_COORDINATE;
+    if let Some((vertex, p)) = positions
+        .iter()
+        .enumerate()
+        .find(|(_, p)| p.to_array().into_iter().any(beyond))
+    {
+        let value = p.to_array().into_iter().find(|&x| beyond(x)).unwrap_or(0.0);
+        return Err(ObjError::OutOfRange {
+            path: path.to_owned(),
+            vertex,
+            line: prepared.vertex_lines[vertex],
+            value: crate::params::show_number(value),
         });
     }
     Ok(Mesh::new(positions, faces))
@@ -607,6 +649,50 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn bom_and_line_endings_read_like_lf() {
+        let lf = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+        let want = read_obj_str(lf).unwrap();
+        assert_eq!(want.vertex_count(), 4);
+        for text in [
+            format!("\u{feff}{lf}"),
+            lf.replace('\n', "\r"),
+            lf.replace('\n', "\r\n"),
+            format!("\u{feff}{}", lf.replace('\n', "\r")),
+        ] {
+            let m = read_obj_str(&text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert_eq!(m.positions, want.positions, "{text:?}");
+            assert_eq!(m.faces, want.faces, "{text:?}");
+        }
+        // A file on disk with a byte order mark, as bytes.
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("bom.obj");
+        let mut bytes = vec![0xEF, 0xBB, 0xBF];
+        bytes.extend_from_slice(lf.as_bytes());
+        std::fs::write(&p, bytes).unwrap();
+        assert_eq!(read_obj(&p).unwrap().faces, want.faces);
+    }
+
+    #[test]
+    fn huge_coordinates_are_out_of_range() {
+        for (coord, shown) in [("1e308", "1e308"), ("1e400", "inf"), ("-2e12", "-2e12")] {
+            let text = format!("v 0 0 0\nv 1 0 0\nv 0 {coord} 0\nf 1 2 3\n");
+            match read_obj_str(&text) {
+                Err(ObjError::OutOfRange {
+                    vertex: 2,
+                    line: 3,
+                    value,
+                    ..
+                }) => assert_eq!(value, shown),
+                other => panic!("{coord}: {other:?}"),
+            }
+            let e = read_obj_str(&text).unwrap_err().to_string();
+            assert!(e.contains("out of range") && e.len() < 140, "{e}");
+        }
+        let ok = format!("v 0 0 0\nv {MAX_COORDINATE} 0 0\nv 0 1 0\nf 1 2 3\n");
+        assert!(read_obj_str(&ok).is_ok());
     }
 
     #[test]

@@ -372,6 +372,7 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
     let mut notes = Vec::new();
     for ((tile, _, copies), g) in input.nets.iter().zip(&geoms) {
         for (p, geom) in g.iter().enumerate().filter(|_| *copies > 0) {
+            notes.extend(small_feature_notes(tile, p, geom, kerf_mm));
             let gaps = &geom.closed_gaps;
             let Some(first) = gaps.first() else {
                 continue;
@@ -399,6 +400,42 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
         }
     }
     layout(input, &jobs, kerf_mm, notes)
+}
+
+/// Notes on features smaller than the kerf (see [`super::kerf::compensate`]).
+fn small_feature_notes(tile: &str, p: usize, geom: &PieceGeom, kerf_mm: f64) -> Vec<String> {
+    let mut notes = Vec::new();
+    if let Some(first) = geom.narrow_holes.first() {
+        let inset = geom
+            .narrow_holes
+            .iter()
+            .map(|h| h.inset_mm)
+            .fold(f64::INFINITY, f64::min);
+        notes.push(format!(
+            "tile {tile:?} piece {p}: {} hole(s) narrower than the kerf {} mm (first near \
+             ({:.1}, {:.1}) in net coordinates) are cut {} mm inside their edge: the beam takes \
+             up to {} mm from the faces around them",
+            geom.narrow_holes.len(),
+            fmt_mm(kerf_mm),
+            first.at.x,
+            first.at.y,
+            fmt_mm(inset),
+            fmt_mm(0.5 * kerf_mm - inset)
+        ));
+    }
+    if let Some(f) = &geom.filled {
+        notes.push(format!(
+            "tile {tile:?} piece {p}: {} outline corner(s) in notches narrower than the kerf {} \
+             mm are passed over by the beam (up to {} mm of material left, near ({:.1}, {:.1}) \
+             in net coordinates): trim by hand if it matters",
+            f.vertices,
+            fmt_mm(kerf_mm),
+            fmt_mm(f.depth_mm),
+            f.at.x,
+            f.at.y
+        ));
+    }
+    notes
 }
 
 /// Nesting, footer placement and drawing.

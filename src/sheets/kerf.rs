@@ -16,11 +16,12 @@
 //! instead of growing a long spike (for kerf 0.2 mm a 10 degree corner already reaches 0.57 mm
 //! out).
 //!
-//! **Smallest feature.** Compensation refuses a kerf larger than the smallest feature of the
-//! outline, where a feature is a run of consecutive edges between two corners (vertices turning
-//! by more than [`FEATURE_CORNER_DEG`]), so a smooth curve made of many short chords is one
-//! long feature while a short tooth or notch between sharp corners is a short one. It also
-//! refuses an offset that makes a hole vanish or split.
+//! **Features smaller than the kerf** are cut as well as a beam can cut them, with a note, not
+//! refused (see [`compensate`]): the outer ring and every hole are offset on their own, a hole
+//! too narrow to shrink by kerf/2 is cut as far inside as it allows ([`NarrowHole`]), and
+//! notches the beam cannot enter are counted ([`FilledNotches`], [`notches`]). The smallest
+//! feature of an outline (a run of edges between two corners turning by more than
+//! [`FEATURE_CORNER_DEG`]) is still measured ([`Outline::smallest_feature`]) for reports.
 //!
 //! **Closed gaps.** Where two flaps of a part come closer than the kerf (a tab corner touching
 //! the next face), growing the outline closes the gap and leaves the waste behind it as an
@@ -97,25 +98,11 @@ pub enum KerfError {
         /// Number of regions.
         shapes: usize,
     },
-    /// The kerf is larger than the smallest feature of the outline.
+    /// Growing the outer ring by kerf/2 did not give one shape (a numerical failure of the
+    /// offset: a connected outline always grows into one shape).
     #[error(
-        "kerf {kerf_mm} mm is larger than the smallest feature of the outline \
-         ({feature_mm:.4} mm near ({x:.3}, {y:.3}) in net coordinates)"
-    )]
-    KerfTooLarge {
-        /// The kerf.
-        kerf_mm: f64,
-        /// The feature's length.
-        feature_mm: f64,
-        /// Where (net x).
-        x: f64,
-        /// Where (net y).
-        y: f64,
-    },
-    /// Offsetting by kerf/2 changed the number of rings (a hole vanished or a notch closed).
-    #[error(
-        "kerf {kerf_mm} mm changes the outline's shape: {rings_before} ring(s) before \
-         compensation, {rings_after} after (a hole or slot narrower than the kerf)"
+        "kerf {kerf_mm} mm: growing the outline by half the kerf failed ({rings_before} \
+         ring(s) before compensation, {rings_after} after)"
     )]
     TopologyChanged {
         /// The kerf.
@@ -147,10 +134,6 @@ impl Outline {
     /// All rings, outer first.
     pub fn rings(&self) -> impl Iterator<Item = &Vec<DVec2>> {
         std::iter::once(&self.outer).chain(self.holes.iter())
-    }
-
-    fn as_shape(&self) -> Vec<Vec<[f64; 2]>> {
-        self.rings().map(|r| to_ring(r)).collect()
     }
 
     /// The shortest feature over all rings (see the module docs); `None` for an empty outline.
@@ -269,6 +252,30 @@ pub struct ClosedGap {
     pub slit: Option<(DVec2, DVec2)>,
 }
 
+/// A hole narrower than the kerf: shrinking it by kerf/2 would make it vanish (or split), so
+/// the beam runs as far inside it as the hole allows, `inset_mm` from its edge instead of
+/// kerf/2, and takes up to `kerf/2 - inset_mm` from the part around it. Without this cut the
+/// faces around the hole would stay joined.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NarrowHole {
+    /// A vertex of the original hole (net coordinates).
+    pub at: DVec2,
+    /// How far inside the hole's edge the beam runs (mm), in [0, kerf/2).
+    pub inset_mm: f64,
+}
+
+/// Notches of the outer ring narrower than the kerf (slots, sharp V notches): the beam cannot
+/// enter them and passes over their mouth, leaving their material on the part.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilledNotches {
+    /// Outline vertices left more than a kerf away from the beam path.
+    pub vertices: usize,
+    /// The deepest one (net coordinates).
+    pub at: DVec2,
+    /// Its distance from the beam's edge (mm): the material left there.
+    pub depth_mm: f64,
+}
+
 /// A compensated outline.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Compensated {
@@ -276,14 +283,40 @@ pub struct Compensated {
     pub outline: Outline,
     /// The closed gaps.
     pub closed_gaps: Vec<ClosedGap>,
+    /// Holes narrower than the kerf, cut as far inside as they allow.
+    pub narrow_holes: Vec<NarrowHole>,
+    /// Notches of the outer ring the beam cannot enter, if any.
+    pub filled: Option<FilledNotches>,
+}
+
+/// Twice the smallest area (mm^2) of a shrunk hole that is still cut as a ring (1e-6 mm
+/// squared: far below any laser's spot, far above the offset's integer grid).
+const MIN_RING_AREA2_MM2: f64 = 2e-12;
+/// Steps of the search for the largest inset that keeps a narrow hole one ring.
+const NARROW_HOLE_STEPS: usize = 24;
+
+/// Offsets one contour (counter-clockwise) by `d` mm (negative shrinks), miter joins: the
+/// resulting shapes, each an outer ring and its holes.
+fn offset_ring(ring: &[DVec2], d: f64) -> Vec<Vec<Vec<DVec2>>> {
+    let style = OutlineStyle::new(d).line_join(LineJoin::Miter(MITER_MIN_ANGLE_DEG.to_radians()));
+    vec![to_ring(ring)]
+        .outline_as::<i64>(&style)
+        .into_iter()
+        .map(|shape| shape.iter().map(|r| from_ring(r)).collect())
+        .collect()
 }
 
 /// The kerf-compensated outline: outer ring grown by `kerf_mm / 2`, holes shrunk by
 /// `kerf_mm / 2`, miter joins. A kerf of 0 returns the outline unchanged.
 ///
-/// Errors: [`KerfError::InvalidKerf`]; [`KerfError::KerfTooLarge`] for a kerf larger than
-/// the smallest feature; [`KerfError::TopologyChanged`] when a hole vanishes or splits (extra
-/// holes outside the original outer ring are closed gaps, see [`Compensated`]).
+/// Features smaller than the kerf are not errors, because the beam path is still well defined:
+/// a convex feature of any size keeps its shape (the beam runs around it at kerf/2); a gap
+/// narrower than the kerf closes ([`ClosedGap`]); a notch narrower than the kerf is passed
+/// over ([`FilledNotches`]); a hole narrower than the kerf is cut as far inside as it allows
+/// ([`NarrowHole`]). The caller reports those.
+///
+/// Errors: [`KerfError::InvalidKerf`]; [`KerfError::TopologyChanged`] if growing the outer
+/// ring does not give one shape (it always does for a connected outline).
 pub fn compensate(outline: &Outline, kerf_mm: f64) -> Result<Compensated, KerfError> {
     if !(kerf_mm.is_finite() && kerf_mm >= 0.0) {
         return Err(KerfError::InvalidKerf { kerf_mm });
@@ -292,53 +325,76 @@ pub fn compensate(outline: &Outline, kerf_mm: f64) -> Result<Compensated, KerfEr
         return Ok(Compensated {
             outline: outline.clone(),
             closed_gaps: Vec::new(),
+            narrow_holes: Vec::new(),
+            filled: None,
         });
     }
-    if let Some(f) = outline.smallest_feature()
-        && kerf_mm > f.length_mm
-    {
-        return Err(KerfError::KerfTooLarge {
+    let r = 0.5 * kerf_mm;
+    // The outer ring grows on its own: every hole of the result is waste closed in by a gap
+    // narrower than the kerf.
+    let mut grown = offset_ring(&outline.outer, r);
+    if grown.len() != 1 || grown[0].is_empty() {
+        return Err(KerfError::TopologyChanged {
             kerf_mm,
-            feature_mm: f.length_mm,
-            x: f.at.x,
-            y: f.at.y,
+            rings_before: 1 + outline.holes.len(),
+            rings_after: grown.iter().map(Vec::len).sum(),
         });
     }
-    let style = OutlineStyle::new(0.5 * kerf_mm)
-        .line_join(LineJoin::Miter(MITER_MIN_ANGLE_DEG.to_radians()));
-    let shapes = outline.as_shape().outline_as::<i64>(&style);
-    let rings_before = 1 + outline.holes.len();
-    let rings_after: usize = shapes.iter().map(Vec::len).sum();
-    let changed = KerfError::TopologyChanged {
-        kerf_mm,
-        rings_before,
-        rings_after,
-    };
-    if shapes.len() != 1 {
-        return Err(changed);
-    }
-    let mut rings = shapes.into_iter().flatten().map(|r| from_ring(&r));
+    let mut rings = grown.remove(0).into_iter();
     let outer = rings.next().unwrap_or_default();
-    // A hole outside the original outer ring is waste enclosed by a closed gap; the others
-    // are the original holes, shrunk, and must all survive.
-    let (mut holes, mut closed_gaps) = (Vec::new(), Vec::new());
-    let mut kept = 0;
+    let mut holes = Vec::new();
+    let mut closed_gaps = Vec::new();
     for h in rings {
-        match h.first() {
-            Some(&at) if !point_in_ring(at, &outline.outer) => closed_gaps.push(ClosedGap {
+        if let Some(&at) = h.first() {
+            closed_gaps.push(ClosedGap {
                 at,
                 slit: gap_slit(&h, &outer, outline, kerf_mm),
-            }),
-            _ => kept += 1,
+            });
         }
         holes.push(h);
     }
-    if kept != outline.holes.len() {
-        return Err(changed);
+    // Each original hole shrinks on its own (as a counter-clockwise polygon).
+    let mut narrow_holes = Vec::new();
+    for h in &outline.holes {
+        let ccw: Vec<DVec2> = h.iter().rev().copied().collect();
+        // One ring with an area: a hole shrunk to (nearly) a line is not a ring to cut.
+        let one_ring = |d: f64| -> Option<Vec<DVec2>> {
+            let mut s = offset_ring(&ccw, -d);
+            (s.len() == 1 && s[0].len() == 1 && signed_area2(&s[0][0]) > MIN_RING_AREA2_MM2)
+                .then(|| s.remove(0).remove(0))
+        };
+        let ring = match one_ring(r) {
+            Some(ring) => ring,
+            None => {
+                // The largest inset below kerf/2 that keeps the hole one ring.
+                let (mut lo, mut hi, mut best) = (0.0, r, None);
+                for _ in 0..NARROW_HOLE_STEPS {
+                    let mid = 0.5 * (lo + hi);
+                    match one_ring(mid) {
+                        Some(ring) => {
+                            lo = mid;
+                            best = Some(ring);
+                        }
+                        None => hi = mid,
+                    }
+                }
+                narrow_holes.push(NarrowHole {
+                    at: h.first().copied().unwrap_or_default(),
+                    inset_mm: if best.is_some() { lo } else { 0.0 },
+                });
+                best.unwrap_or_else(|| ccw.clone())
+            }
+        };
+        holes.push(ring.into_iter().rev().collect());
     }
+    let cut = Outline { outer, holes };
+    let slits: Vec<(DVec2, DVec2)> = closed_gaps.iter().filter_map(|g| g.slit).collect();
+    let filled = notches::filled(&outline.outer, &cut, &slits, kerf_mm);
     Ok(Compensated {
-        outline: Outline { outer, holes },
+        outline: cut,
         closed_gaps,
+        narrow_holes,
+        filled,
     })
 }
 
@@ -435,6 +491,7 @@ pub fn point_ring_distance(p: DVec2, ring: &[DVec2]) -> f64 {
 mod gaps;
 pub use gaps::SLIT_STEP_MM;
 use gaps::gap_slit;
+pub mod notches;
 
 #[cfg(test)]
 mod tests;

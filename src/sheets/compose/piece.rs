@@ -53,6 +53,10 @@ pub(super) struct PieceGeom {
     /// Gaps narrower than the kerf, closed by compensation (see [`kerf::ClosedGap`]); their
     /// slits are in `slits` too.
     pub closed_gaps: Vec<kerf::ClosedGap>,
+    /// Holes narrower than the kerf, cut as far inside as they allow.
+    pub narrow_holes: Vec<kerf::NarrowHole>,
+    /// Notches of the outline the beam cannot enter.
+    pub filled: Option<kerf::FilledNotches>,
 }
 
 /// Clear distance needed by a ray `u` at a vertex next to another fold ray `w`.
@@ -192,6 +196,8 @@ pub(super) fn piece_geom(
             .collect(),
         big_face,
         closed_gaps: comp.closed_gaps,
+        narrow_holes: comp.narrow_holes,
+        filled: comp.filled,
     })
 }
 

@@ -103,18 +103,19 @@ fn faces_and_tabs_unite_and_holes_shrink() {
 }
 
 #[test]
-fn kerf_larger_than_smallest_feature_is_an_error() {
+fn features_smaller_than_the_kerf_are_cut_not_refused() {
+    // A 0.1 mm square at kerf 0.2: the beam runs around it, 0.1 mm out, corners mitred.
     let o = piece_outline(&piece(vec![rect(0.0, 0.0, 0.1, 0.1)], vec![])).unwrap();
-    let e = compensate(&o, 0.2).unwrap_err();
+    assert!(o.smallest_feature().unwrap().length_mm < 0.2);
+    let c = compensate(&o, 0.2).unwrap();
     assert!(
-        matches!(e, KerfError::KerfTooLarge { feature_mm, .. } if (feature_mm - 0.1).abs() < 1e-9)
+        (c.outline.area() - 0.3 * 0.3).abs() < 1e-9,
+        "{}",
+        c.outline.area()
     );
-    assert!(
-        e.to_string().contains("0.2 mm") && e.to_string().contains("0.1000 mm"),
-        "{e}"
-    );
-    // A 0.15 mm hole vanishes at kerf 0.16 even though every edge is long enough: caught
-    // by the smallest-feature rule too (the hole's sides).
+    assert!(c.filled.is_none() && c.narrow_holes.is_empty());
+    // A 0.15 mm square hole at kerf 0.16 cannot shrink by 0.08: it is cut as far inside as
+    // it allows (just under half its width), not dropped and not refused.
     let faces = vec![
         rect(0.0, 0.0, 30.0, 10.0),
         rect(10.15, 10.0, 30.0, 10.15),
@@ -123,8 +124,42 @@ fn kerf_larger_than_smallest_feature_is_an_error() {
     ];
     let o = piece_outline(&piece(faces, vec![])).unwrap();
     assert_eq!(o.holes.len(), 1);
-    assert!(compensate(&o, 0.1).is_ok());
-    assert!(compensate(&o, 0.16).is_err());
+    let ok = compensate(&o, 0.1).unwrap();
+    assert!(ok.narrow_holes.is_empty() && ok.outline.holes.len() == 1);
+    let c = compensate(&o, 0.16).unwrap();
+    assert_eq!(c.narrow_holes.len(), 1);
+    let inset = c.narrow_holes[0].inset_mm;
+    assert!(inset > 0.07 && inset <= 0.075, "inset {inset}");
+    assert_eq!(c.outline.holes.len(), 1, "the hole is still cut");
+    for p in &c.outline.holes[0] {
+        let d = point_ring_distance(*p, &o.holes[0]);
+        assert!((d - inset).abs() < 1e-6 || d > inset, "{p}: {d}");
+    }
+}
+
+#[test]
+fn notches_narrower_than_the_kerf_are_reported_as_passed_over() {
+    // A 10 mm square with a 0.05 mm wide, 2 mm deep slot from its top edge.
+    let faces = vec![
+        rect(0.0, 0.0, 4.975, 10.0),
+        rect(5.025, 0.0, 10.0, 10.0),
+        rect(4.975, 0.0, 5.025, 8.0),
+    ];
+    let o = piece_outline(&piece(faces, vec![])).unwrap();
+    let c = compensate(&o, 0.1).unwrap();
+    let f = c.filled.expect("the slot bottom is passed over");
+    assert!(f.vertices >= 2, "{f:?}");
+    assert!((f.depth_mm - 2.0).abs() < 0.06, "{f:?}");
+    assert!((f.at.y - 8.0).abs() < 1e-9, "{f:?}");
+    // The same slot is cut at a kerf narrower than it.
+    assert!(compensate(&o, 0.04).unwrap().filled.is_none());
+    // An L shape's inner corner is an ordinary fillet, not a passed-over notch.
+    let l = piece_outline(&piece(
+        vec![rect(0.0, 0.0, 10.0, 2.0), rect(0.0, 2.0, 2.0, 10.0)],
+        vec![],
+    ))
+    .unwrap();
+    assert!(compensate(&l, 0.2).unwrap().filled.is_none());
 }
 
 #[test]
