@@ -424,16 +424,26 @@ fn small_feature_notes(tile: &str, p: usize, geom: &PieceGeom, kerf_mm: f64) -> 
         ));
     }
     if let Some(f) = &geom.filled {
-        notes.push(format!(
-            "tile {tile:?} piece {p}: {} outline corner(s) in notches narrower than the kerf {} \
-             mm are passed over by the beam (up to {} mm of material left, near ({:.1}, {:.1}) \
-             in net coordinates): trim by hand if it matters",
-            f.vertices,
+        let open = f.notches - f.slits.len();
+        let mut note = format!(
+            "tile {tile:?} piece {p}: {} notch(es) narrower than the kerf {} mm (seams meeting \
+             at a sharp angle; first near ({:.1}, {:.1}) in net coordinates)",
+            f.notches,
             fmt_mm(kerf_mm),
-            fmt_mm(f.depth_mm),
             f.at.x,
             f.at.y
-        ));
+        );
+        if f.slits.len() == f.notches {
+            note.push_str(" are cut as slits to their ends");
+        } else {
+            note.push_str(&format!(
+                ": {} cut as slits, {open} found no slit and keep up to {} mm of material: \
+                 part them by hand",
+                f.slits.len(),
+                fmt_mm(f.depth_mm)
+            ));
+        }
+        notes.push(note);
     }
     notes
 }

@@ -264,16 +264,21 @@ pub struct NarrowHole {
     pub inset_mm: f64,
 }
 
-/// Notches of the outer ring narrower than the kerf (slots, sharp V notches): the beam cannot
-/// enter them and passes over their mouth, leaving their material on the part.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Notches of the outer ring narrower than the kerf (slots, sharp V notches): the compensated
+/// beam path passes over their mouth. Each gets a slit to its bottom where one fits (see
+/// [`notches`]); the material left elsewhere is reported.
+#[derive(Debug, Clone, PartialEq)]
 pub struct FilledNotches {
     /// Outline vertices left more than a kerf away from the beam path.
     pub vertices: usize,
-    /// The deepest one (net coordinates).
+    /// Runs of such vertices (notches).
+    pub notches: usize,
+    /// The bottom of the first notch (net coordinates).
     pub at: DVec2,
-    /// Its distance from the beam's edge (mm): the material left there.
+    /// The most material (mm) left in a notch that got no slit (0 when all got one).
     pub depth_mm: f64,
+    /// Slits from notch bottoms to the beam path (single passes, not compensated).
+    pub slits: Vec<(DVec2, DVec2)>,
 }
 
 /// A compensated outline.
@@ -389,7 +394,7 @@ pub fn compensate(outline: &Outline, kerf_mm: f64) -> Result<Compensated, KerfEr
     }
     let cut = Outline { outer, holes };
     let slits: Vec<(DVec2, DVec2)> = closed_gaps.iter().filter_map(|g| g.slit).collect();
-    let filled = notches::filled(&outline.outer, &cut, &slits, kerf_mm);
+    let filled = notches::filled(outline, &cut, &slits, kerf_mm);
     Ok(Compensated {
         outline: cut,
         closed_gaps,

@@ -127,7 +127,9 @@ pub(super) fn piece_geom(
     let raw = kerf::piece_outline(piece).map_err(kerr)?;
     let comp = kerf::compensate(&raw, kerf_mm).map_err(kerr)?;
     let cut = comp.outline;
-    let gap_slits: Vec<(DVec2, DVec2)> = comp.closed_gaps.iter().filter_map(|g| g.slit).collect();
+    let mut gap_slits: Vec<(DVec2, DVec2)> =
+        comp.closed_gaps.iter().filter_map(|g| g.slit).collect();
+    gap_slits.extend(comp.filled.iter().flat_map(|f| f.slits.iter().copied()));
     let mut folds: Vec<(DVec2, DVec2, FoldKind)> = net
         .folds
         .iter()

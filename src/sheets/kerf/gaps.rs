@@ -2,6 +2,7 @@
 //! gap's hole to the outer ring that stays out of the part's material.
 
 use super::Outline;
+use super::notches::crosses_strictly;
 use glam::DVec2;
 
 /// The part's material around one closed gap, for fast queries: the segments of every ring
@@ -75,8 +76,6 @@ const SLIT_SAMPLES: usize = 15;
 pub const SLIT_STEP_MM: f64 = 0.01;
 /// Most points tried along one hole (the spacing grows on long holes).
 const MAX_SLIT_STARTS: usize = 20_000;
-/// Most slit candidates tested for the second, corner-clipping clearance (shortest first).
-const MAX_SLIT_CANDIDATES: usize = 256;
 
 /// The vertices of a ring and points between them about `step` apart.
 fn ring_samples(ring: &[DVec2], step: f64) -> Vec<DVec2> {
@@ -149,37 +148,23 @@ pub(super) fn gap_slit(
     });
     let local = Local::new(original, lo, hi, 0.5 * kerf_mm);
     // Clear of the material first: both ends lie outside it (on the grown rings), so a
-    // segment that crosses none of its edges stays outside.
-    if let Some(&(_, p, q)) = cands
-        .iter()
-        .find(|&&(_, p, q)| !local.near.iter().any(|&(a, b)| crosses(p, q, a, b)))
-    {
+    // segment that crosses none of its edges stays outside (it may pass where two flaps
+    // touch: that is the gap).
+    if let Some(&(_, p, q)) = cands.iter().find(|&&(_, p, q)| {
+        !local
+            .near
+            .iter()
+            .any(|&(a, b)| crosses_strictly(p, q, a, b))
+    }) {
         return Some((p, q));
     }
     // Else allowed to clip the material by the kerf/2 the beam burns anyway (shortest first).
     let depth = 0.5 * kerf_mm;
-    cands
-        .iter()
-        .take(MAX_SLIT_CANDIDATES)
-        .find_map(|&(_, p, q)| {
-            let clear = (1..SLIT_SAMPLES).all(|k| {
-                let t = k as f64 / SLIT_SAMPLES as f64;
-                !local.in_material(p.lerp(q, t), depth)
-            });
-            clear.then_some((p, q))
-        })
-}
-
-/// Segments `p`-`q` and `a`-`b` cross or touch.
-fn crosses(p: DVec2, q: DVec2, a: DVec2, b: DVec2) -> bool {
-    let side = |u: DVec2, v: DVec2, w: DVec2| (v - u).perp_dot(w - u);
-    let (d1, d2) = (side(a, b, p), side(a, b, q));
-    let (d3, d4) = (side(p, q, a), side(p, q, b));
-    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
-        return true;
-    }
-    let on = |u: DVec2, v: DVec2, w: DVec2, d: f64| {
-        d == 0.0 && w.cmpge(u.min(v)).all() && w.cmple(u.max(v)).all()
-    };
-    on(a, b, p, d1) || on(a, b, q, d2) || on(p, q, a, d3) || on(p, q, b, d4)
+    cands.iter().find_map(|&(_, p, q)| {
+        let clear = (1..SLIT_SAMPLES).all(|k| {
+            let t = k as f64 / SLIT_SAMPLES as f64;
+            !local.in_material(p.lerp(q, t), depth)
+        });
+        clear.then_some((p, q))
+    })
 }

@@ -148,11 +148,51 @@ fn notches_narrower_than_the_kerf_are_reported_as_passed_over() {
     let o = piece_outline(&piece(faces, vec![])).unwrap();
     let c = compensate(&o, 0.1).unwrap();
     let f = c.filled.expect("the slot bottom is passed over");
-    assert!(f.vertices >= 2, "{f:?}");
-    assert!((f.depth_mm - 2.0).abs() < 0.06, "{f:?}");
+    assert!(f.vertices >= 2 && f.notches == 1, "{f:?}");
     assert!((f.at.y - 8.0).abs() < 1e-9, "{f:?}");
+    // A slit from the slot's bottom to the beam path over its mouth, inside the slot.
+    assert_eq!(f.slits.len(), 1, "{f:?}");
+    assert_eq!(f.depth_mm, 0.0);
+    let (p, q) = f.slits[0];
+    assert!(
+        (p.y - 8.0).abs() < 1e-9 && (q.y - 10.05).abs() < 1e-3,
+        "{p} {q}"
+    );
+    let inside = |x: f64| (4.975 - 1e-6..=5.025 + 1e-6).contains(&x);
+    assert!(inside(p.x) && inside(q.x), "{p} {q}");
     // The same slot is cut at a kerf narrower than it.
     assert!(compensate(&o, 0.04).unwrap().filled.is_none());
+    // Two faces meeting at a sharp angle (a cut seam in a net): a 2.9 degree V notch from
+    // the top edge down to (5, 2). The beam path bridges it about 2 mm above its bottom; a
+    // slit runs from the bottom up the middle of the V to that path.
+    let v = piece_outline(&piece(
+        vec![
+            vec![
+                DVec2::new(0.0, 0.0),
+                DVec2::new(5.0, 0.0),
+                DVec2::new(5.0, 2.0),
+                DVec2::new(4.8, 10.0),
+                DVec2::new(0.0, 10.0),
+            ],
+            vec![
+                DVec2::new(5.0, 0.0),
+                DVec2::new(10.0, 0.0),
+                DVec2::new(10.0, 10.0),
+                DVec2::new(5.2, 10.0),
+                DVec2::new(5.0, 2.0),
+            ],
+        ],
+        vec![],
+    ))
+    .unwrap();
+    let f = compensate(&v, 0.1)
+        .unwrap()
+        .filled
+        .expect("the V is passed over");
+    assert_eq!((f.notches, f.slits.len()), (1, 1), "{f:?}");
+    let (p, q) = f.slits[0];
+    assert_eq!(p, DVec2::new(5.0, 2.0));
+    assert!((q.x - 5.0).abs() < 0.01 && q.y > 3.5 && q.y < 4.5, "{q}");
     // An L shape's inner corner is an ordinary fillet, not a passed-over notch.
     let l = piece_outline(&piece(
         vec![rect(0.0, 0.0, 10.0, 2.0), rect(0.0, 2.0, 2.0, 10.0)],
