@@ -22,7 +22,8 @@ pub struct BuildCmd {
     /// Print the embedded default job and exit.
     #[arg(long)]
     pub print_default: bool,
-    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept).
+    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept), or
+    /// replace a kit of another command (`sheets`) there.
     #[arg(long)]
     pub force: bool,
 }
@@ -58,7 +59,7 @@ pub fn run(c: BuildCmd) -> CliResult {
     let in_job = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
     let params = job.tile_params().map_err(|e| in_job(&e))?;
     let tile = Tile::new(&params).map_err(|e| in_job(&e))?;
-    let mut out = KitWriter::new(&c.out).force(c.force);
+    let mut out = KitWriter::new(&c.out).kind("build").force(c.force);
     let mut files: Vec<String> = Vec::new();
     let mut add = |out: &mut KitWriter, name: String, bytes: Vec<u8>| {
         files.push(name.clone());

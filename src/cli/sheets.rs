@@ -42,7 +42,8 @@ pub struct SheetsCmd {
     /// leaves none of an earlier run's sheets behind.
     #[arg(short = 'o', long, default_value = "sheets")]
     pub out: PathBuf,
-    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept).
+    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept), or
+    /// replace a kit of another command (`build`) there.
     #[arg(long)]
     pub force: bool,
 }
@@ -136,7 +137,7 @@ pub fn run(c: SheetsCmd) -> CliResult {
         valleys_from_back: c.valleys_back,
     };
     let files = kit::make_sheets(&req).map_err(CliError::input)?;
-    let mut out = KitWriter::new(&c.out).force(c.force);
+    let mut out = KitWriter::new(&c.out).kind("sheets").force(c.force);
     add_files(&mut out, &c.out, &files);
     out.commit().map_err(CliError::write)?;
     super::print::outln(kit::report_json(&files))?;

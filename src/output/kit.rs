@@ -17,7 +17,10 @@
 //!   that the next run would not know to replace.
 //!
 //! A non-empty folder without a manifest is not ours: it is refused unless `force` is set, and
-//! then only the kit's own names are replaced; nothing else in it is touched.
+//! then only the kit's own names are replaced; nothing else in it is touched. A folder that
+//! holds a kit of another kind (the manifest names the command that wrote it, see
+//! [`KitWriter::kind`]: `sheets -o` into a `build` folder) is refused too unless `force` is
+//! set: replacing it would delete the other command's files.
 
 use super::{plain_permissions, remove_stale_temps, temp_prefix};
 use std::collections::BTreeSet;
@@ -64,6 +67,20 @@ pub enum KitError {
         /// One of its entries.
         first: String,
     },
+    /// The target holds a kit of another kind.
+    #[error(
+        "{} holds a {theirs} kit, which this {ours} kit would replace: choose another folder, \
+         or pass --force to replace it",
+        dir.display()
+    )]
+    OtherKind {
+        /// The target.
+        dir: PathBuf,
+        /// The kind of the kit in it.
+        theirs: String,
+        /// The kind being written.
+        ours: String,
+    },
     /// A folder stands where the kit has a file.
     #[error("cannot write the kit to {}: {name:?} is a folder", dir.display())]
     InTheWay {
@@ -101,6 +118,7 @@ pub struct KitReport {
 #[derive(Debug, Clone)]
 pub struct KitWriter {
     dir: PathBuf,
+    kind: String,
     force: bool,
     files: Vec<(String, Vec<u8>)>,
     bad: Vec<(String, &'static str)>,
@@ -111,13 +129,26 @@ impl KitWriter {
     pub fn new(dir: impl Into<PathBuf>) -> Self {
         Self {
             dir: dir.into(),
+            kind: "wovenfold".into(),
             force: false,
             files: Vec::new(),
             bad: Vec::new(),
         }
     }
 
-    /// Allows writing into a non-empty folder that holds no kit (`--force`).
+    /// What writes the kit (`build`, `sheets`, ...; one word): recorded in the manifest, so
+    /// that a kit of one kind never silently replaces a kit of another.
+    pub fn kind(mut self, kind: &str) -> Self {
+        self.kind = kind
+            .split_whitespace()
+            .next()
+            .unwrap_or("wovenfold")
+            .to_string();
+        self
+    }
+
+    /// Allows writing into a non-empty folder that holds no kit or a kit of another kind
+    /// (`--force`).
     pub fn force(mut self, yes: bool) -> Self {
         self.force = yes;
         self
@@ -173,6 +204,16 @@ impl KitWriter {
             true => Some(scan(&target.path, self.force)?),
             false => None,
         };
+        if let Some(theirs) = old.as_ref().and_then(|o| o.kind.clone())
+            && theirs != self.kind
+            && !self.force
+        {
+            return Err(KitError::OtherKind {
+                dir: self.dir.clone(),
+                theirs,
+                ours: self.kind.clone(),
+            });
+        }
         // The new kit, complete, in a folder of its own.
         let prefix = temp_prefix(&target.base);
         let mut b = tempfile::Builder::new();
@@ -187,7 +228,7 @@ impl KitWriter {
         let new_names: BTreeSet<String> = names.iter().map(|s| s.to_string()).collect();
         write_new(
             &tmp.path().join(MANIFEST),
-            manifest_text(&new_names).as_bytes(),
+            manifest_text(&self.kind, &new_names).as_bytes(),
         )
         .map_err(|e| io_err(MANIFEST, e))?;
         let report = |removed: Vec<String>, whole: bool| KitReport {
@@ -217,14 +258,20 @@ impl KitWriter {
             drop(tmp);
             return Ok(report(removed, true));
         }
-        file_by_file(tmp.path(), &target.path, &old.names, &new_names, &removed).map_err(|e| {
-            match e {
-                Step::InTheWay(name) => KitError::InTheWay {
-                    dir: self.dir.clone(),
-                    name,
-                },
-                Step::Io(what, source) => io_err(&what, source),
-            }
+        file_by_file(
+            tmp.path(),
+            &target.path,
+            &self.kind,
+            &old.names,
+            &new_names,
+            &removed,
+        )
+        .map_err(|e| match e {
+            Step::InTheWay(name) => KitError::InTheWay {
+                dir: self.dir.clone(),
+                name,
+            },
+            Step::Io(what, source) => io_err(&what, source),
         })?;
         Ok(report(removed, false))
     }
@@ -241,6 +288,7 @@ enum Step {
 fn file_by_file(
     tmp: &Path,
     dir: &Path,
+    kind: &str,
     old: &BTreeSet<String>,
     new: &BTreeSet<String>,
     removed: &[String],
@@ -256,7 +304,7 @@ fn file_by_file(
     }
     let both: BTreeSet<String> = old.union(new).cloned().collect();
     let interim = tmp.join(".wovenfold-manifest-interim");
-    write_new(&interim, manifest_text(&both).as_bytes())
+    write_new(&interim, manifest_text(kind, &both).as_bytes())
         .and_then(|_| fs::rename(&interim, dir.join(MANIFEST)))
         .map_err(io(MANIFEST))?;
     for name in new {
@@ -389,6 +437,8 @@ fn relative_name(p: &Path) -> Result<String, &'static str> {
 struct Scan {
     /// The earlier kit's files (its manifest).
     names: BTreeSet<String>,
+    /// The earlier kit's kind, if its manifest names one.
+    kind: Option<String>,
     /// Whether anything else is in the folder.
     foreign: bool,
 }
@@ -404,29 +454,35 @@ fn scan(dir: &Path, force: bool) -> Result<Scan, KitError> {
         .filter_map(|e| e.ok())
         .map(|e| e.file_name().to_string_lossy().into_owned())
         .collect();
-    let names: BTreeSet<String> = match fs::read_to_string(dir.join(MANIFEST)) {
-        Ok(text) => text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'))
-            .filter_map(|l| relative_name(Path::new(l)).ok())
-            .collect(),
-        Err(e) if e.kind() == io::ErrorKind::NotFound => {
-            let mut sorted = entries.clone();
-            sorted.sort();
-            if let Some(first) = sorted.first().filter(|_| !force) {
-                return Err(KitError::Foreign {
-                    dir: dir.to_path_buf(),
-                    first: first.clone(),
+    let (names, kind): (BTreeSet<String>, Option<String>) =
+        match fs::read_to_string(dir.join(MANIFEST)) {
+            Ok(text) => (
+                text.lines()
+                    .map(str::trim)
+                    .filter(|l| !l.is_empty() && !l.starts_with('#'))
+                    .filter_map(|l| relative_name(Path::new(l)).ok())
+                    .collect(),
+                text.lines()
+                    .find_map(|l| l.strip_prefix(KIND_TAG))
+                    .map(|k| k.trim().to_string()),
+            ),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                let mut sorted = entries.clone();
+                sorted.sort();
+                if let Some(first) = sorted.first().filter(|_| !force) {
+                    return Err(KitError::Foreign {
+                        dir: dir.to_path_buf(),
+                        first: first.clone(),
+                    });
+                }
+                return Ok(Scan {
+                    names: BTreeSet::new(),
+                    kind: None,
+                    foreign: !entries.is_empty(),
                 });
             }
-            return Ok(Scan {
-                names: BTreeSet::new(),
-                foreign: !entries.is_empty(),
-            });
-        }
-        Err(e) => return Err(io_err(e)),
-    };
+            Err(e) => return Err(io_err(e)),
+        };
     let folders: BTreeSet<String> = names
         .iter()
         .flat_map(|n| {
@@ -435,7 +491,11 @@ fn scan(dir: &Path, force: bool) -> Result<Scan, KitError> {
         })
         .collect();
     let foreign = has_foreign(dir, "", &names, &folders);
-    Ok(Scan { names, foreign })
+    Ok(Scan {
+        names,
+        kind,
+        foreign,
+    })
 }
 
 /// True when `dir/rel` holds an entry that is neither a kit file nor a kit folder.
@@ -471,10 +531,14 @@ fn has_foreign(
     false
 }
 
-fn manifest_text(names: &BTreeSet<String>) -> String {
-    let mut s = String::from(
+/// The manifest line naming the kit's kind.
+const KIND_TAG: &str = "# kind: ";
+
+fn manifest_text(kind: &str, names: &BTreeSet<String>) -> String {
+    let mut s = format!(
         "# wovenfold kit manifest: the files of the kit in this folder.\n\
-         # The next wovenfold run into this folder replaces exactly these files.\n",
+         # The next wovenfold run into this folder replaces exactly these files.\n\
+         {KIND_TAG}{kind}\n"
     );
     for n in names {
         s.push_str(n);

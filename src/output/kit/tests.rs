@@ -166,3 +166,34 @@ fn stale_temporary_folders_of_dead_runs_are_removed() {
         .unwrap();
     assert_eq!(list(root.path()), vec!["kit"]);
 }
+
+#[test]
+fn a_kit_of_another_kind_is_not_replaced_without_force() {
+    let root = tempfile::tempdir().unwrap();
+    let dir = root.path().join("kit");
+    kit(&dir, &[("mesh.obj", "m"), ("sheet-01.svg", "1")])
+        .kind("build")
+        .commit()
+        .unwrap();
+    let e = kit(&dir, &[("sheet-01.svg", "2")])
+        .kind("sheets")
+        .commit()
+        .unwrap_err();
+    assert!(matches!(e, KitError::OtherKind { .. }), "{e}");
+    assert!(e.to_string().contains("build kit"), "{e}");
+    assert_eq!(list(&dir), vec![MANIFEST, "mesh.obj", "sheet-01.svg"]);
+    // The same kind replaces it; --force replaces any kind.
+    kit(&dir, &[("mesh.obj", "m2")])
+        .kind("build")
+        .commit()
+        .unwrap();
+    assert_eq!(list(&dir), vec![MANIFEST, "mesh.obj"]);
+    kit(&dir, &[("sheet-01.svg", "2")])
+        .kind("sheets")
+        .force(true)
+        .commit()
+        .unwrap();
+    assert_eq!(list(&dir), vec![MANIFEST, "sheet-01.svg"]);
+    let m = fs::read_to_string(dir.join(MANIFEST)).unwrap();
+    assert!(m.contains("# kind: sheets\n"), "{m}");
+}
