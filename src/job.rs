@@ -3,7 +3,8 @@
 //! Every section and key is optional and has a documented default; unknown keys are errors
 //! that name the key (serde `deny_unknown_fields`). The embedded default job is
 //! [`DEFAULT_JOB`] (`samples/default.toml`), printed by `wovenfold build --print-default`.
-//! Sections for weave layouts, assembly sheets and lofts will join as those stages land.
+//! `[weave]` adds a weave layout; sections for assembly sheets and lofts will join as those
+//! stages land.
 
 use crate::params::{ParamError, Part, Scheme, Smoothing, TileParams};
 use crate::unfold::{DEFAULT_RESTARTS, DEFAULT_SEED, DEFAULT_TAB_MM, UnfoldOptions};
@@ -28,6 +29,58 @@ pub struct Job {
     /// Cut and print sheets.
     #[serde(default)]
     pub sheets: SheetsSection,
+    /// A weave layout of the tile (absent: the build is about one tile).
+    #[serde(default)]
+    pub weave: Option<WeaveSection>,
+}
+
+/// `[weave]`: a weave layout (the tile itself stays in `[tile]`). `build` then writes the
+/// layout files, unfolds every tile type and puts `count` copies of each on the sheets.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeaveSection {
+    /// The pattern spec (`plain`, `twill-2/1`, `2/2/1`, `(C,2)`, `matrix:10/01`, ...).
+    pub pattern: String,
+    /// `planar`, `cylinder` or `height-field`.
+    #[serde(default = "d_layout")]
+    pub layout: String,
+    /// `WxH`: columns (warps) x rows (wefts).
+    pub cells: String,
+    /// Cylinder: axis to cell centres (mm).
+    #[serde(default)]
+    pub radius_mm: Option<f64>,
+    /// Cylinder radial depth or height-field slab thickness (mm).
+    #[serde(default)]
+    pub thickness_mm: Option<f64>,
+    /// Height field: `saddle`, `dome`, `wave` or a CSV path (relative to the job file).
+    #[serde(default)]
+    pub surface: Option<String>,
+    /// Height field: amplitude of a built-in surface (mm).
+    #[serde(default)]
+    pub amplitude_mm: Option<f64>,
+    /// Build a design that falls apart anyway.
+    #[serde(default)]
+    pub allow_falling_apart: bool,
+}
+
+fn d_layout() -> String {
+    "planar".into()
+}
+
+impl WeaveSection {
+    /// The request this section describes.
+    pub fn request(&self) -> crate::weave::layout::WeaveRequest {
+        crate::weave::layout::WeaveRequest {
+            pattern: self.pattern.clone(),
+            layout: self.layout.clone(),
+            cells: self.cells.clone(),
+            radius_mm: self.radius_mm,
+            thickness_mm: self.thickness_mm,
+            surface: self.surface.clone(),
+            amplitude_mm: self.amplitude_mm,
+            allow_falling_apart: self.allow_falling_apart,
+        }
+    }
 }
 
 /// `[tile]`: the congruent woven tile.
@@ -212,6 +265,9 @@ pub enum JobError {
     /// A value is out of range.
     #[error("{0}")]
     Param(#[from] ParamError),
+    /// The `[weave]` section is invalid.
+    #[error("{0}")]
+    Weave(#[from] crate::weave::WeaveError),
 }
 
 impl Job {
@@ -241,6 +297,21 @@ impl Job {
         }
         if job.net.restarts == 0 || job.net.restarts > 10_000 {
             return Err(ParamError::new("net.restarts", job.net.restarts, "1..=10000").into());
+        }
+        if let Some(w) = &job.weave {
+            // Everything but a CSV surface (read by the build, relative to the job file).
+            let mut req = w.request();
+            if req
+                .surface
+                .as_deref()
+                .is_some_and(|s| s.to_ascii_lowercase().ends_with(".csv"))
+            {
+                req.surface = None;
+            }
+            let size = job.tile_params()?.size_mm;
+            crate::weave::WeaveSpec::from_request(&req, "weave.", size, &|_| {
+                Err("not read".into())
+            })?;
         }
         if job.sheets.copies == 0 || job.sheets.copies > MAX_COPIES {
             return Err(ParamError::new(

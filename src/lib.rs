@@ -16,6 +16,8 @@
 //! - [`mesh`]: the polygon mesh type, its adjacency, measurements, validity checks, OBJ and STL.
 //! - [`job`]: the TOML job that drives `wovenfold build`.
 //! - [`output`]: atomic, deterministic file writing.
+//! - [`weave`]: weave patterns, the hang-together test and the planar, cylinder and
+//!   height-field layouts (consumers of tiles).
 //!
 //! ## Conventions (units, orientation, tolerances)
 //!
@@ -42,6 +44,7 @@ pub mod sheets;
 pub mod tile;
 pub mod tolerance;
 pub mod unfold;
+pub mod weave;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

@@ -59,7 +59,14 @@ pub fn run(c: BuildCmd) -> CliResult {
     let mut net_json = serde_json::Value::Null;
     let mut sheets_json = serde_json::Value::Null;
     let mut files_made: Vec<String> = Vec::new();
-    if job.net.enabled {
+    let mut weave_json = serde_json::Value::Null;
+    if let Some(section) = &job.weave {
+        let r = super::weave::build_job(&job, section, &tile, c.job.as_deref(), &c.out, &mut out)?;
+        weave_json = r.summary;
+        net_json = r.nets;
+        sheets_json = r.sheets;
+        files_made.extend(r.files);
+    } else if job.net.enabled {
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
         let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(CliError::input)?;
         if u.overlaps > 0 {
@@ -105,7 +112,7 @@ pub fn run(c: BuildCmd) -> CliResult {
             sheets_json = wovenfold::sheets::kit::report_json(&files);
         }
     }
-    let summary = serde_json::json!({
+    let mut summary = serde_json::json!({
         "job": source,
         "tile": {
             "a": params.a, "b": params.b,
@@ -117,6 +124,9 @@ pub fn run(c: BuildCmd) -> CliResult {
         "sheets": sheets_json,
         "files": files.iter().chain(files_made.iter()).collect::<Vec<_>>(),
     });
+    if !weave_json.is_null() {
+        summary["weave"] = weave_json;
+    }
     let text = serde_json::to_string_pretty(&summary).expect("summary serialises") + "\n";
     out.add(c.out.join("summary.json"), text);
     let written = out.commit().map_err(CliError::failed)?;

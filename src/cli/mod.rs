@@ -2,10 +2,12 @@
 
 mod build;
 mod figure;
+mod pattern;
 mod sheets;
 mod sweep;
 mod tile;
 mod unfold;
+mod weave;
 
 use clap::{Args, Parser, Subcommand};
 use wovenfold::params::{self, Part, Scheme, Smoothing, TileParams};
@@ -61,6 +63,10 @@ pub enum Command {
     Sheets(sheets::SheetsCmd),
     /// Draw the boundary curve (strip view) or the tiles as SVG.
     Figure(figure::FigureCmd),
+    /// Show a weave pattern: period matrix, notations, hang-together verdict.
+    Pattern(pattern::PatternCmd),
+    /// Lay out a weave (planar slab, cylinder, height field): assembly.obj, types, placements.
+    Weave(weave::WeaveCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -121,5 +127,7 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Sweep(c) => sweep::run(c),
         Command::Sheets(c) => sheets::run(c),
         Command::Figure(c) => figure::run(c),
+        Command::Pattern(c) => pattern::run(c),
+        Command::Weave(c) => weave::run(c),
     }
 }
