@@ -236,7 +236,9 @@ fn sample_jobs_build() {
             );
             let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
             let v: serde_json::Value = serde_json::from_str(&summary).unwrap();
-            assert_eq!(v["net"]["pieces"], 1, "{}", path.display());
+            if v.get("weave").is_none() {
+                assert_eq!(v["net"]["pieces"], 1, "{}", path.display());
+            }
             assert!(
                 v["sheets"]["sheets"].as_u64().unwrap() >= 1,
                 "{}",

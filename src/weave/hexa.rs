@@ -125,8 +125,9 @@ impl Hexa {
     pub fn map(&self, u: DVec3) -> DVec3 {
         let t = (u + DVec3::ONE) * 0.5;
         let c = &self.corners;
-        let lerp = |a: DVec3, b: DVec3, s: f64| a + (b - a) * s;
-        // Exact at the corners and linear along the edges.
+        // a (1 - s) + b s is exactly a at s = 0 and exactly b at s = 1, so a point of a face
+        // shared by two cells comes out bit for bit the same from both.
+        let lerp = |a: DVec3, b: DVec3, s: f64| a * (1.0 - s) + b * s;
         let x00 = lerp(c[0], c[1], t.x);
         let x10 = lerp(c[2], c[3], t.x);
         let x01 = lerp(c[4], c[5], t.x);
@@ -259,9 +260,15 @@ impl Hexa {
 }
 
 /// A unit-cell tile mesh under a cube symmetry `s` (a signed permutation matrix): positions
-/// mapped, loops reversed when `s` is improper, boundary kinds moved to the image faces.
+/// mapped, loops reversed when `s` is improper (and rotated so that a loop through the centre
+/// O still starts at O, as interface fans do), boundary kinds moved to the image faces.
 pub fn symmetric(unit: &Mesh, s: DMat3) -> Mesh {
     let mut m = unit.transformed(s);
+    for f in &mut m.faces {
+        if let Some(k) = f.iter().position(|&v| m.positions[v] == DVec3::ZERO) {
+            f.rotate_left(k);
+        }
+    }
     for k in &mut m.kinds {
         if let FaceKind::Boundary(f) = *k {
             *k = FaceKind::Boundary(
@@ -306,7 +313,7 @@ mod tests {
         assert!(h.split[face_slot(CellFace::NegZ)].is_some());
         let t = Tile::new(&TileParams::unit(0.8, 0.5).unwrap()).unwrap();
         let w = h.map_mesh(&t.warp).unwrap();
-        let f = h.map_mesh(&t.weft()).unwrap();
+        let f = h.map_mesh(&symmetric(&t.warp, crate::tile::M)).unwrap();
         assert!((w.volume() + f.volume() - h.volume()).abs() < 1e-12);
         for m in [&w, &f] {
             for k in 0..m.faces.len() {
@@ -319,8 +326,9 @@ mod tests {
     #[test]
     fn folded_cell_is_refused() {
         let mut c = cube(1.0);
-        c[7].z -= 2.5;
-        c[3].z -= 2.5;
+        // Twist 5 against a half-thickness of 1: more than 4 T, the top dips below the centre.
+        c[7].z -= 5.0;
+        c[3].z -= 5.0;
         assert!(matches!(Hexa::new(c), Err(HexaError::Folded { .. })));
     }
 }
