@@ -219,7 +219,9 @@ fn unfold_reports_and_writes() {
 fn sample_jobs_build() {
     for entry in std::fs::read_dir("samples").unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
+        // Weave samples are built and checked by tests/weave_cli.rs.
+        let weave = std::fs::read_to_string(&path).is_ok_and(|t| t.contains("[weave]"));
+        if path.extension().is_some_and(|e| e == "toml") && !weave {
             let dir = tempfile::tempdir().unwrap();
             let o = wf(&[
                 "build",
@@ -236,9 +238,7 @@ fn sample_jobs_build() {
             );
             let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
             let v: serde_json::Value = serde_json::from_str(&summary).unwrap();
-            if v.get("weave").is_none() {
-                assert_eq!(v["net"]["pieces"], 1, "{}", path.display());
-            }
+            assert_eq!(v["net"]["pieces"], 1, "{}", path.display());
             assert!(
                 v["sheets"]["sheets"].as_u64().unwrap() >= 1,
                 "{}",
