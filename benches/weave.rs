@@ -1,7 +1,8 @@
 //! Benchmarks of the weave layouts (targets from issue 8, figures in docs/weave.md):
 //! - a 40 x 40 planar twill slab (3200 tiles) laid out with `assembly.obj` written: < 1 s;
 //! - a 40 x 40 height field (dome, plain): layout, type recognition and every distinct type
-//!   unfolded: < 30 s on the 2-core machine.
+//!   unfolded: < 30 s on the 2-core machine; also the worst case, random heights, where all
+//!   3200 tiles are distinct types.
 //!
 //! Run: `cargo bench --bench weave -- --warm-up-time 1 --measurement-time 5`
 
@@ -48,6 +49,36 @@ fn height_field(c: &mut Criterion) {
     g.bench_function("height_field_dome_40x40_types_unfolded", |b| {
         b.iter(|| {
             let w = build(black_box(&s), &tile, &NoProgress).unwrap();
+            let opts = UnfoldOptions::default();
+            let pieces: usize = w
+                .types
+                .par_iter()
+                .map(|t| unfold(&t.mesh, &opts).unwrap().net.pieces.len())
+                .sum();
+            (w.types.len(), pieces)
+        })
+    });
+    // The worst case: pseudo-random heights, every one of the 3200 tiles its own type.
+    let mut seed = 1u64;
+    let mut rnd = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let heights: Vec<Vec<f64>> = (0..=40)
+        .map(|_| (0..=40).map(|_| 30.0 * rnd()).collect())
+        .collect();
+    let mut r = s.clone();
+    r.pattern = wovenfold::weave::Pattern::parse("twill-2/1").unwrap();
+    r.surface = Some(wovenfold::weave::Surface::Grid {
+        source: "random".into(),
+        heights,
+    });
+    g.bench_function("height_field_random_40x40_3200_types_unfolded", |b| {
+        b.iter(|| {
+            let w = build(black_box(&r), &tile, &NoProgress).unwrap();
+            assert_eq!(w.types.len(), 3200);
             let opts = UnfoldOptions::default();
             let pieces: usize = w
                 .types

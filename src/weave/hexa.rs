@@ -190,7 +190,7 @@ impl Hexa {
             for piece in self.face_pieces(f) {
                 let n = metrics::newell(&piece).normalize_or_zero();
                 let depth = (piece[0] - c).dot(n);
-                if !(depth >= min) {
+                if depth.is_nan() || depth < min {
                     return Err(HexaError::Folded {
                         depth,
                         face: f.name(),

@@ -166,11 +166,11 @@ impl Pattern {
     pub fn period(&self) -> (usize, usize) {
         let (n, m) = (self.rows(), self.cols());
         let pr = (1..=n)
-            .find(|&p| n % p == 0 && (0..n).all(|r| self.matrix[r] == self.matrix[r % p]))
+            .find(|&p| n.is_multiple_of(p) && (0..n).all(|r| self.matrix[r] == self.matrix[r % p]))
             .unwrap_or(n);
         let pc = (1..=m)
             .find(|&p| {
-                m % p == 0
+                m.is_multiple_of(p)
                     && self
                         .matrix
                         .iter()
@@ -211,7 +211,7 @@ impl Pattern {
             names.extend((1..n).map(|a| format!("twill-{a}/{}", n - a)));
         }
         names.push(format!("satin-{n}"));
-        if n % 2 == 0 && n >= 4 {
+        if n.is_multiple_of(2) && n >= 4 {
             names.push(format!("basket-{}", n / 2));
         }
         for name in names {
@@ -469,7 +469,11 @@ fn parse_name(spec: &str, lower: &str) -> Result<Vec<Vec<bool>>, PatternError> {
             return Err(err(spec, format!("K = {k} is out of range"), ALLOWED));
         }
         return Ok((0..2 * k)
-            .map(|r| (0..2 * k).map(|c| (r / k + c / k) % 2 == 0).collect())
+            .map(|r| {
+                (0..2 * k)
+                    .map(|c| (r / k + c / k).is_multiple_of(2))
+                    .collect()
+            })
             .collect());
     }
     Err(err(spec, "not a known pattern", FORMS))

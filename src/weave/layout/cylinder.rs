@@ -49,7 +49,7 @@ impl Ring {
             .into());
         }
         let pr = spec.pattern.period().0;
-        if around % pr != 0 {
+        if !around.is_multiple_of(pr) {
             return Err(ParamError::new(
                 "cells",
                 format!("{}x{}", spec.cols, spec.rows),

@@ -233,7 +233,7 @@ pub fn assemble_hex(
     let mut tiles = Vec::with_capacity(meshes.len());
     for (i, (k, g)) in classes.members.iter().enumerate() {
         let cell = &cells[i / 2];
-        let thread = if i % 2 == 0 {
+        let thread = if i.is_multiple_of(2) {
             Thread::Warp
         } else {
             Thread::Weft
@@ -332,8 +332,11 @@ impl WeaveSpec {
         cell_mm: f64,
         read_csv: &dyn Fn(&str) -> Result<String, String>,
     ) -> Result<WeaveSpec, WeaveError> {
+        // Job keys carry their unit (radius_mm); flags do not (--radius).
         let named = |mut e: ParamError| {
-            e.name = format!("{key}{}", e.name);
+            let unit =
+                !key.is_empty() && ["radius", "thickness", "amplitude"].contains(&e.name.as_str());
+            e.name = format!("{key}{}{}", e.name, if unit { "_mm" } else { "" });
             e
         };
         let pattern = Pattern::parse(&r.pattern)?;
@@ -408,5 +411,37 @@ impl WeaveSpec {
             surface,
             allow_falling_apart: r.allow_falling_apart,
         })
+    }
+}
+
+#[cfg(test)]
+mod fuzz {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 512, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Grid sizes: never a panic, accepted values are in range, errors are one line.
+        #[test]
+        fn cells_parser(s in "\\PC{0,12}|[0-9]{0,6}[xX][0-9]{0,6}") {
+            match parse_cells(&s) {
+                Ok((w, h)) => prop_assert!(w >= 1 && h >= 1 && w * h <= MAX_CELLS),
+                Err(e) => prop_assert!(!e.to_string().contains('\n')),
+            }
+        }
+
+        /// Height CSVs: never a panic; errors are one line.
+        #[test]
+        fn csv_parser(s in "\\PC{0,80}|([-0-9.eE, ]{0,12}\n){0,5}") {
+            match Surface::from_csv("f.csv", &s) {
+                Ok(surface) => {
+                    if let Err(e) = surface.heights(2, 2) {
+                        prop_assert!(!e.to_string().contains('\n'));
+                    }
+                }
+                Err(e) => prop_assert!(!e.to_string().contains('\n')),
+            }
+        }
     }
 }
