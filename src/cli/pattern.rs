@@ -39,7 +39,7 @@ pub fn run(c: PatternCmd) -> CliResult {
     let p = Pattern::parse(&c.spec).map_err(CliError::input)?;
     let v = hang_together(&p.matrix);
     if c.json {
-        println!("{}", report_json(&p, &v));
+        super::print::outln(report_json(&p, &v))?;
         return Ok(0);
     }
     let (pr, pc) = p.period();
@@ -60,6 +60,6 @@ pub fn run(c: PatternCmd) -> CliResult {
         )),
     }
     s.push_str(&format!("notations: {}\n", p.notations().join(", ")));
-    print!("{s}");
+    super::print::out(&s)?;
     Ok(0)
 }

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 use wovenfold::Tile;
-use wovenfold::output::OutputSet;
+use wovenfold::output::KitWriter;
 use wovenfold::weave::layout::WeaveRequest;
 use wovenfold::weave::{Progress, Weave, WeaveError, WeaveSpec, placements};
 
@@ -42,9 +42,12 @@ pub struct WeaveCmd {
     pub allow_falling_apart: bool,
     #[command(flatten)]
     pub tile: TileArgs,
-    /// Output directory.
+    /// Output directory (replaced as a whole, like a build's kit folder).
     #[arg(short = 'o', long)]
     pub out: PathBuf,
+    /// Write into a non-empty folder that holds no wovenfold kit (its other files are kept).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Progress bars on stderr, shown only when stderr is a terminal and a stage runs longer than a
@@ -97,16 +100,9 @@ impl Progress for Bars {
     }
 }
 
-/// Reads a surface CSV named relative to `base`.
-pub fn csv_reader(base: Option<PathBuf>) -> impl Fn(&str) -> Result<String, String> {
-    move |name: &str| {
-        let p = match &base {
-            Some(b) if Path::new(name).is_relative() => b.join(name),
-            _ => PathBuf::from(name),
-        };
-        std::fs::read_to_string(&p)
-            .map_err(|e| format!("surface = {}: cannot read it: {e}", p.display()))
-    }
+/// Reads a surface CSV given on the command line.
+pub fn csv_reader(name: &str) -> Result<String, String> {
+    std::fs::read_to_string(name).map_err(|e| format!("surface = {name}: cannot read it: {e}"))
 }
 
 /// The error of a weave as a CLI error: bad input (2) for everything the user can fix.
@@ -145,19 +141,19 @@ pub fn run(c: WeaveCmd) -> CliResult {
         amplitude_mm: c.amplitude,
         allow_falling_apart: c.allow_falling_apart,
     };
-    let spec = WeaveSpec::from_request(&req, "", params.size_mm, &csv_reader(None))
-        .map_err(weave_error)?;
+    let spec =
+        WeaveSpec::from_request(&req, "", params.size_mm, &csv_reader).map_err(weave_error)?;
     let tile = Tile::new(&params).map_err(CliError::input)?;
     let w = wovenfold::weave::build(&spec, &tile, &Bars::new()).map_err(weave_error)?;
-    let mut out = OutputSet::new();
+    let mut out = KitWriter::new(&c.out).force(c.force);
     let mut names = Vec::new();
     for (name, bytes) in placements::files(&w) {
-        out.add(c.out.join(&name), bytes);
+        out.add(&name, bytes);
         names.push(name);
     }
-    out.commit().map_err(CliError::failed)?;
+    out.commit().map_err(CliError::write)?;
     let summary = summary_json(&w, &names, Some(t0.elapsed().as_secs_f64()));
-    println!("{summary}");
+    super::print::outln(summary)?;
     Ok(0)
 }
 
@@ -179,19 +175,18 @@ pub fn build_job(
     job: &wovenfold::job::Job,
     section: &wovenfold::job::WeaveSection,
     tile: &Tile,
-    job_path: Option<&Path>,
     dir: &Path,
-    out: &mut OutputSet,
+    out: &mut KitWriter,
 ) -> Result<JobWeave, CliError> {
     use rayon::prelude::*;
-    let base = job_path.and_then(|p| p.parent()).map(Path::to_path_buf);
-    let spec = WeaveSpec::from_request(
-        &section.request(),
-        "weave.",
-        tile.params.size_mm,
-        &csv_reader(base),
-    )
-    .map_err(weave_error)?;
+    // A CSV surface is relative to the job file.
+    let read = |name: &str| {
+        let p = job.resolve(name);
+        std::fs::read_to_string(&p)
+            .map_err(|e| format!("weave.surface = {}: cannot read it: {e}", p.display()))
+    };
+    let spec = WeaveSpec::from_request(&section.request(), "weave.", tile.params.size_mm, &read)
+        .map_err(weave_error)?;
     let bars = Bars::new();
     let w = wovenfold::weave::build(&spec, tile, &bars).map_err(weave_error)?;
     let mut files = Vec::new();
@@ -256,10 +251,10 @@ pub fn build_job(
             let p = &tile.params;
             let req = wovenfold::sheets::kit::SheetsRequest {
                 nets,
-                material: job.sheets.material.clone(),
+                material: job.material_arg(),
                 sheet: job.sheets.sheet.clone(),
                 profile: job.sheets.profile.clone(),
-                catalogues: Vec::new(),
+                catalogues: job.catalogue_paths(),
                 title: format!(
                     "wovenfold weave {} {} {}x{}",
                     spec.layout.name(),
