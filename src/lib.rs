@@ -17,6 +17,8 @@
 //! - [`job`]: the TOML job that drives `wovenfold build`.
 //! - [`output`]: atomic, deterministic file writing (single files and whole kit folders).
 //! - [`text`]: text input normalisation (byte order mark, line endings) for the parsers.
+//! - [`weave`]: weave patterns, the hang-together test and the planar, cylinder and
+//!   height-field layouts (consumers of tiles).
 //!
 //! ## Conventions (units, orientation, tolerances)
 //!
@@ -44,6 +46,7 @@ pub mod text;
 pub mod tile;
 pub mod tolerance;
 pub mod unfold;
+pub mod weave;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

@@ -3,11 +3,13 @@
 pub mod args;
 mod build;
 mod figure;
+mod pattern;
 pub mod print;
 mod sheets;
 mod sweep;
 mod tile;
 mod unfold;
+mod weave;
 
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use wovenfold::params::{self, Part, Scheme, Smoothing, TileParams};
@@ -102,6 +104,10 @@ pub enum Command {
     Sheets(sheets::SheetsCmd),
     /// Draw the boundary curve (strip view) or the tiles as SVG.
     Figure(figure::FigureCmd),
+    /// Show a weave pattern: period matrix, notations, hang-together verdict.
+    Pattern(pattern::PatternCmd),
+    /// Lay out a weave (planar slab, cylinder, height field): assembly.obj, types, placements.
+    Weave(weave::WeaveCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -163,5 +169,7 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Sweep(c) => sweep::run(c),
         Command::Sheets(c) => sheets::run(c),
         Command::Figure(c) => figure::run(c),
+        Command::Pattern(c) => pattern::run(c),
+        Command::Weave(c) => weave::run(c),
     }
 }
