@@ -38,6 +38,10 @@ pub struct Job {
     /// A weave layout of the tile (absent: the build is about one tile).
     #[serde(default)]
     pub weave: Option<WeaveSection>,
+    /// A Delaunay-loft kit (the thesis' woven tiles): when present, `build` makes a loft kit
+    /// (`docs/loft.md`) instead of the congruent tile's.
+    #[serde(default)]
+    pub loft: Option<LoftSection>,
     /// The folder of the job file (set by [`Job::load`]): relative paths in the job start here.
     #[serde(skip)]
     pub base_dir: Option<PathBuf>,
@@ -89,6 +93,172 @@ impl WeaveSection {
             amplitude_mm: self.amplitude_mm,
             allow_falling_apart: self.allow_falling_apart,
         }
+    }
+}
+
+/// A `[loft] ramp`: the built-in bell as text (`"bell"`, `"bell:0.6"`, `"1,0.6,1"`) or the
+/// scales as an array (`[1, 0.6, 1]`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum RampValue {
+    /// `"bell"`, `"bell:MID"` or comma-separated scales.
+    Text(String),
+    /// Scales from the top to the bottom layer.
+    Points(Vec<f64>),
+}
+
+/// `[loft]`: Delaunay-loft woven tiles and their stacked-slice kit (`docs/loft.md`). The keys
+/// are the `wovenfold loft` flags; defaults are the same.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoftSection {
+    /// `plain` or `twill`.
+    #[serde(default = "d_loft_pattern")]
+    pub pattern: String,
+    /// Grid side N.
+    #[serde(default = "d_loft_cells")]
+    pub cells: usize,
+    /// Sites per control line.
+    #[serde(default = "d_loft_sites")]
+    pub sites: usize,
+    /// Layers.
+    #[serde(default = "d_loft_layers")]
+    pub layers: usize,
+    /// Control-line length in cell sides.
+    #[serde(default = "d_loft_length")]
+    pub length: f64,
+    /// Sites pushed off the line's centre, 0 <= offset < 1.
+    #[serde(default)]
+    pub offset: f64,
+    /// Scaling ramp.
+    #[serde(default)]
+    pub ramp: Option<RampValue>,
+    /// Total rotation (degrees).
+    #[serde(default = "d_loft_rotation")]
+    pub rotation_deg: f64,
+    /// `uniform` or `ease`.
+    #[serde(default = "d_loft_rate")]
+    pub rate: String,
+    /// `ccw`, `cw` or `opposite`.
+    #[serde(default = "d_loft_sense")]
+    pub sense: String,
+    /// Extrusion depth in layer spacings.
+    #[serde(default = "d_loft_depth")]
+    pub depth: f64,
+    /// Domain edge (mm).
+    #[serde(default = "d_loft_size")]
+    pub size_mm: f64,
+    /// Mesh formats: obj, stl.
+    #[serde(default = "d_formats")]
+    pub formats: Vec<String>,
+    /// Write the stacked-slice sheets.
+    #[serde(default = "d_true")]
+    pub sheets: bool,
+    /// Board material (name, or a material file relative to the job file).
+    #[serde(default = "d_loft_material")]
+    pub material: String,
+    /// Board thickness (mm) instead of the material's.
+    #[serde(default)]
+    pub thickness_mm: Option<f64>,
+    /// Sheet name or "WxH".
+    #[serde(default = "d_loft_sheet")]
+    pub sheet: String,
+    /// Colour profile.
+    #[serde(default = "d_loft_profile")]
+    pub profile: String,
+    /// Catalogue files, relative to the job file.
+    #[serde(default)]
+    pub catalogues: Vec<String>,
+    /// Rod diameter (mm).
+    #[serde(default = "d_loft_rod")]
+    pub rod_mm: f64,
+    /// Wall between a hole and the slice's edge (mm).
+    #[serde(default = "d_loft_margin")]
+    pub margin_mm: f64,
+    /// Also write the PDF.
+    #[serde(default = "d_true")]
+    pub pdf: bool,
+}
+
+fn d_loft_pattern() -> String {
+    "plain".into()
+}
+fn d_loft_cells() -> usize {
+    crate::loft::params::DEFAULT_CELLS
+}
+fn d_loft_sites() -> usize {
+    crate::loft::params::DEFAULT_SITES
+}
+fn d_loft_layers() -> usize {
+    crate::loft::params::DEFAULT_LAYERS
+}
+fn d_loft_length() -> f64 {
+    crate::loft::params::DEFAULT_LENGTH
+}
+fn d_loft_rotation() -> f64 {
+    90.0
+}
+fn d_loft_rate() -> String {
+    "uniform".into()
+}
+fn d_loft_sense() -> String {
+    "ccw".into()
+}
+fn d_loft_depth() -> f64 {
+    1.0
+}
+fn d_loft_size() -> f64 {
+    crate::loft::params::DEFAULT_SIZE_MM
+}
+fn d_loft_material() -> String {
+    "greyboard-1mm".into()
+}
+fn d_loft_sheet() -> String {
+    "bed-600x400".into()
+}
+fn d_loft_profile() -> String {
+    "bureau".into()
+}
+fn d_loft_rod() -> f64 {
+    2.0
+}
+fn d_loft_margin() -> f64 {
+    1.0
+}
+
+impl LoftSection {
+    /// The loft parameters (validated, errors name `loft.KEY`).
+    pub fn params(&self) -> Result<crate::loft::LoftParams, ParamError> {
+        use crate::loft::{LoftParams, Pattern, Ramp, Rate, Sense};
+        let ramp = match &self.ramp {
+            None => Ramp::default(),
+            Some(RampValue::Text(t)) => Ramp::parse(t, "loft.ramp")?,
+            Some(RampValue::Points(p)) => Ramp::from_points(p.clone(), "loft.ramp")?,
+        };
+        let p = LoftParams {
+            pattern: Pattern::parse(&self.pattern, "loft.pattern")?,
+            cells: self.cells,
+            sites: self.sites,
+            layers: self.layers,
+            length: self.length,
+            offset: self.offset,
+            ramp,
+            rotation_deg: self.rotation_deg,
+            rate: Rate::parse(&self.rate, "loft.rate")?,
+            sense: Sense::parse(&self.sense, "loft.sense")?,
+            depth: self.depth,
+            size_mm: self.size_mm,
+        };
+        p.validate("loft.").map_err(|mut e| {
+            // The job spells two keys with their unit.
+            if e.name == "loft.size" {
+                e.name = "loft.size_mm".into();
+            } else if e.name == "loft.rotation" {
+                e.name = "loft.rotation_deg".into();
+            }
+            e
+        })?;
+        Ok(p)
     }
 }
 
@@ -384,6 +554,14 @@ impl Job {
             crate::weave::WeaveSpec::from_request(&req, "weave.", size, &|_| {
                 Err("not read".into())
             })?;
+        }
+        if let Some(l) = &job.loft {
+            l.params()?;
+            for f in &l.formats {
+                if f != "obj" && f != "stl" {
+                    return Err(ParamError::new("loft.formats", f, "obj, stl").into());
+                }
+            }
         }
         if job.sheets.copies == 0 || job.sheets.copies > MAX_COPIES {
             return Err(ParamError::new(

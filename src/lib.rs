@@ -36,6 +36,7 @@
 pub mod curve;
 pub mod figures;
 pub mod job;
+pub mod loft;
 pub mod mesh;
 pub mod net;
 pub mod output;

@@ -55,6 +55,9 @@ pub fn run(c: BuildCmd) -> CliResult {
         ),
         None => (Job::default_job(), "embedded default job".to_string()),
     };
+    if let Some(section) = &job.loft {
+        return super::loft::build_job(&job, section, &c.out, c.force, &source);
+    }
     // From here on every error is about the job: name its file.
     let in_job = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
     let params = job.tile_params().map_err(|e| in_job(&e))?;

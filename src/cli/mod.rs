@@ -3,6 +3,7 @@
 pub mod args;
 mod build;
 mod figure;
+mod loft;
 mod pattern;
 pub mod print;
 mod sheets;
@@ -108,6 +109,8 @@ pub enum Command {
     Pattern(pattern::PatternCmd),
     /// Lay out a weave (planar slab, cylinder, height field): assembly.obj, types, placements.
     Weave(weave::WeaveCmd),
+    /// Delaunay-loft woven tiles (the thesis): layers.json, tile meshes, stacked-slice kit.
+    Loft(loft::LoftCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -171,5 +174,6 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Figure(c) => figure::run(c),
         Command::Pattern(c) => pattern::run(c),
         Command::Weave(c) => weave::run(c),
+        Command::Loft(c) => loft::run(c),
     }
 }
