@@ -237,6 +237,30 @@ pub struct SheetsSection {
     /// relative to the job file.
     #[serde(default)]
     pub catalogues: Vec<String>,
+    /// Where the edge-match numbers go: "faces", "tabs" or "none".
+    #[serde(default = "d_labels")]
+    pub labels: String,
+    /// Font size of the edge-match numbers (mm), at least 2.5.
+    #[serde(default = "d_label_mm")]
+    pub label_mm: f64,
+}
+
+fn d_labels() -> String {
+    "faces".into()
+}
+fn d_label_mm() -> f64 {
+    crate::sheets::compose::DEFAULT_LABEL_MM
+}
+
+impl SheetsSection {
+    /// The layout settings of the sheets (call after [`Job::parse`] validated them).
+    pub fn compose_options(&self) -> crate::sheets::compose::ComposeOptions {
+        crate::sheets::compose::ComposeOptions {
+            labels: crate::sheets::compose::LabelMode::parse(&self.labels).unwrap_or_default(),
+            label_mm: self.label_mm,
+            ..Default::default()
+        }
+    }
 }
 
 fn d_material() -> String {
@@ -263,6 +287,8 @@ impl Default for SheetsSection {
             pdf: true,
             valleys_back: false,
             catalogues: Vec::new(),
+            labels: d_labels(),
+            label_mm: d_label_mm(),
         }
     }
 }
@@ -392,6 +418,18 @@ impl Job {
                 &format!("1..={MAX_COPIES}"),
             )
             .into());
+        }
+        if crate::sheets::compose::LabelMode::parse(&job.sheets.labels).is_none() {
+            return Err(ParamError::new(
+                "sheets.labels",
+                format!("{:?}", job.sheets.labels),
+                "one of \"faces\", \"tabs\", \"none\"",
+            )
+            .into());
+        }
+        let lmm = job.sheets.label_mm;
+        if !(lmm.is_finite() && (crate::sheets::compose::MIN_LABEL_MM..=20.0).contains(&lmm)) {
+            return Err(ParamError::number("sheets.label_mm", lmm, "2.5..=20 mm").into());
         }
         if job.sheets.enabled && !job.net.enabled {
             return Err(JobError::Conflict(

@@ -12,7 +12,9 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+pub mod seams;
 mod validate;
+pub use seams::{Seam, match_text, number_seams};
 pub use validate::{MAX_NET_COORD_MM, NetError, validate};
 
 /// Version of the net JSON schema.
@@ -91,7 +93,8 @@ pub struct Cut {
     pub a: DVec2,
     /// Endpoints in the plane, in the face's loop order.
     pub b: DVec2,
-    /// Edge-match number printed on both sides of the seam (1-based, per net).
+    /// Edge-match number printed on both sides of the seam (1-based, per net): the `number` of
+    /// the [`Seam`] this side belongs to; 0 on an open-boundary edge (no partner, no number).
     pub label: usize,
 }
 
@@ -112,6 +115,13 @@ pub struct Net {
     pub folds: Vec<Fold>,
     /// The cuts (every cut edge twice).
     pub cuts: Vec<Cut>,
+    /// The glued seams and their numbers ([`seams`]); computed on reading when absent.
+    #[serde(default)]
+    pub seams: Vec<Seam>,
+    /// The name of the part the net makes, with its parameters (`warp a0.8 b0.5 n0 50mm`);
+    /// printed on every part of the sheets. Empty when unknown.
+    #[serde(default)]
+    pub name: String,
 }
 
 impl Net {
@@ -125,6 +135,27 @@ impl Net {
             pieces: Vec::new(),
             folds: Vec::new(),
             cuts: Vec::new(),
+            seams: Vec::new(),
+            name: String::new(),
+        }
+    }
+
+    /// Numbers the seams ([`number_seams`]) and writes each side's number into its `label`.
+    pub fn number_seams(&mut self) {
+        self.seams = number_seams(self);
+        let labels = seams::labels_of(&self.seams, self.cuts.len());
+        for (c, l) in self.cuts.iter_mut().zip(labels) {
+            c.label = l;
+        }
+    }
+
+    /// The seams: the stored ones, or (for a net built by hand and not numbered yet) a fresh
+    /// numbering.
+    pub fn seams_or_numbered(&self) -> std::borrow::Cow<'_, [Seam]> {
+        if self.seams.is_empty() && !self.cuts.is_empty() {
+            std::borrow::Cow::Owned(number_seams(self))
+        } else {
+            std::borrow::Cow::Borrowed(&self.seams)
         }
     }
 
@@ -137,8 +168,13 @@ impl Net {
     /// coordinates, simple polygons) before anything is drawn from it.
     pub fn from_json(text: &str) -> Result<Self, NetError> {
         let text = crate::text::normalize(text);
-        let net: Net = serde_json::from_str(&text).map_err(|e| NetError::Json(e.to_string()))?;
+        let mut net: Net =
+            serde_json::from_str(&text).map_err(|e| NetError::Json(e.to_string()))?;
         validate(&net)?;
+        if net.seams.is_empty() && !net.cuts.is_empty() {
+            // Written before `seams` existed: number it the same way the unfolder does.
+            net.number_seams();
+        }
         Ok(net)
     }
 

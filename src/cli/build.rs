@@ -26,6 +26,10 @@ pub struct BuildCmd {
     /// replace a kit of another command (`sheets`) there.
     #[arg(long)]
     pub force: bool,
+    /// Where the edge-match numbers go (overrides the job's [sheets] labels): faces, tabs or
+    /// none.
+    #[arg(long, value_parser = ["faces", "tabs", "none"])]
+    pub labels: Option<String>,
 }
 
 /// A sheets error from a job, naming the job's key instead of a command-line flag.
@@ -43,18 +47,35 @@ fn job_sheets_error(e: SheetsError) -> String {
     }
 }
 
+/// The name of a part with the tile's parameters, as printed on every part of the sheets:
+/// `warp a0.8 b0.5 n0 50mm` (n: smoothing rounds).
+pub fn part_name(part: Part, p: &wovenfold::TileParams) -> String {
+    let f = wovenfold::sheets::compose::fmt_mm;
+    format!(
+        "{} a{} b{} n{} {}mm",
+        part.name(),
+        f(p.a),
+        f(p.b),
+        p.smoothing.rounds,
+        f(p.size_mm)
+    )
+}
+
 pub fn run(c: BuildCmd) -> CliResult {
     if c.print_default {
         super::print::out(DEFAULT_JOB)?;
         return Ok(0);
     }
-    let (job, source) = match &c.job {
+    let (mut job, source) = match &c.job {
         Some(p) => (
             Job::load(p).map_err(|e| CliError::input(format!("{}: {e}", p.display())))?,
             p.display().to_string(),
         ),
         None => (Job::default_job(), "embedded default job".to_string()),
     };
+    if let Some(l) = &c.labels {
+        job.sheets.labels = l.clone();
+    }
     // From here on every error is about the job: name its file.
     let in_job = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
     let params = job.tile_params().map_err(|e| in_job(&e))?;
@@ -96,7 +117,8 @@ pub fn run(c: BuildCmd) -> CliResult {
         files_made.extend(r.files);
     } else if job.net.enabled {
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
-        let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(|e| in_job(&e))?;
+        let mut u = unfold::unfold(&mesh, &job.unfold_options()).map_err(|e| in_job(&e))?;
+        u.net.name = part_name(Part::Warp, &params);
         if u.overlaps > 0 {
             return Err(CliError::failed(format!(
                 "the net has {} overlapping pairs; nothing was written",
@@ -119,7 +141,7 @@ pub fn run(c: BuildCmd) -> CliResult {
         if job.sheets.enabled {
             let p = &params;
             let req = wovenfold::sheets::kit::SheetsRequest {
-                nets: vec![("tile".into(), u.net.clone(), job.sheets.copies)],
+                nets: vec![(u.net.name.clone(), u.net.clone(), job.sheets.copies)],
                 material: job.material_arg(),
                 sheet: job.sheets.sheet.clone(),
                 profile: job.sheets.profile.clone(),
@@ -134,6 +156,7 @@ pub fn run(c: BuildCmd) -> CliResult {
                 ],
                 pdf: job.sheets.pdf,
                 valleys_from_back: job.sheets.valleys_back,
+                options: job.sheets.compose_options(),
             };
             let files = wovenfold::sheets::kit::make_sheets(&req)
                 .map_err(|e| in_job(&job_sheets_error(e)))?;

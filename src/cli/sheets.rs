@@ -35,6 +35,12 @@ pub struct SheetsCmd {
     /// scored from the back, instead of on their own layer of the front.
     #[arg(long)]
     pub valleys_back: bool,
+    /// Where the edge-match numbers go: faces, tabs (hidden once glued) or none.
+    #[arg(long, default_value = "faces", value_parser = ["faces", "tabs", "none"])]
+    pub labels: String,
+    /// Font size of the edge-match numbers in mm (2.5..=20).
+    #[arg(long, default_value_t = wovenfold::sheets::compose::DEFAULT_LABEL_MM)]
+    pub label_mm: f64,
     /// List the available materials, sheets and profiles and exit.
     #[arg(long)]
     pub list: bool,
@@ -135,6 +141,11 @@ pub fn run(c: SheetsCmd) -> CliResult {
         ],
         pdf: !c.no_pdf,
         valleys_from_back: c.valleys_back,
+        options: wovenfold::sheets::compose::ComposeOptions {
+            labels: wovenfold::sheets::compose::LabelMode::parse(&c.labels).unwrap_or_default(),
+            label_mm: c.label_mm,
+            ..Default::default()
+        },
     };
     let files = kit::make_sheets(&req).map_err(CliError::input)?;
     let mut out = KitWriter::new(&c.out).kind("sheets").force(c.force);

@@ -119,10 +119,13 @@ pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliE
 
 pub fn run(c: UnfoldCmd) -> CliResult {
     let opts = options(c.tabs, c.seed, c.restarts)?;
-    let (mesh, title) = match &c.mesh {
+    let (mesh, title, name) = match &c.mesh {
         Some(path) => (
             load_mesh(path, c.tile.size)?,
             format!("net of {}", path.display()),
+            path.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
         ),
         None => {
             let params = c.tile.params()?;
@@ -142,11 +145,13 @@ pub fn run(c: UnfoldCmd) -> CliResult {
                     params.a,
                     params.b
                 ),
+                super::build::part_name(part, &params),
             )
         }
     };
     let t0 = Instant::now();
-    let u = unfold::unfold(&mesh, &opts).map_err(CliError::input)?;
+    let mut u = unfold::unfold(&mesh, &opts).map_err(CliError::input)?;
+    u.net.name = name;
     let seconds = t0.elapsed().as_secs_f64();
     let mut out = OutputSet::new();
     out.add(&c.output, u.net.to_json());

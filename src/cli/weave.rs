@@ -213,7 +213,15 @@ pub fn build_job(
         let mut nets = Vec::new();
         let mut per_type = Vec::new();
         for (k, (t, u)) in w.types.iter().zip(unfolded).enumerate() {
-            let u = u.map_err(|e| CliError::failed(format!("type {}: {e}", t.label)))?;
+            let mut u = u.map_err(|e| CliError::failed(format!("type {}: {e}", t.label)))?;
+            u.net.name = format!(
+                "{} a{} b{} n{} {}mm",
+                t.label,
+                wovenfold::sheets::compose::fmt_mm(tile.params.a),
+                wovenfold::sheets::compose::fmt_mm(tile.params.b),
+                tile.params.smoothing.rounds,
+                wovenfold::sheets::compose::fmt_mm(tile.params.size_mm)
+            );
             if u.overlaps > 0 {
                 return Err(CliError::failed(format!(
                     "the net of type {} has {} overlapping pairs; nothing was written",
@@ -276,6 +284,7 @@ pub fn build_job(
                 ],
                 pdf: job.sheets.pdf,
                 valleys_from_back: job.sheets.valleys_back,
+                options: job.sheets.compose_options(),
             };
             let sf = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
             files.extend(super::sheets::add_files(out, dir, &sf));

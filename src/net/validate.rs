@@ -12,7 +12,9 @@
 //!   refused);
 //! - polygons: at least 3 points, no repeated consecutive point, positive (counter-clockwise)
 //!   area, and simple: no two edges cross or touch except neighbours at their shared corner,
-//!   decided with exact orientation predicates (`robust`).
+//!   decided with exact orientation predicates (`robust`);
+//! - seams (when present): numbered 1, 2, ... with their printed text, both sides on existing
+//!   cut sides of the seam's edges, every side labelled with the seam's number, no side twice.
 
 use super::Net;
 use glam::DVec2;
@@ -254,6 +256,92 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
                         t.edge, t.face
                     ),
                 ));
+            }
+        }
+    }
+    seams(net)
+}
+
+/// The seams, when present: numbered 1, 2, ... in order with their printed text; both sides
+/// refer to existing cut sides of the same edges (side 1 in reverse order), every cut side of
+/// a seam carries the seam's number as `label`, and no cut side is in two seams.
+fn seams(net: &Net) -> Result<(), NetError> {
+    let mut used = vec![false; net.cuts.len()];
+    for (k, s) in net.seams.iter().enumerate() {
+        let at = format!("seams[{k}]");
+        if s.number != k + 1 {
+            return Err(bad(
+                format!("{at}.number"),
+                format!(
+                    "{} is out of order: seams are numbered 1, 2, ... (expected {})",
+                    s.number,
+                    k + 1
+                ),
+            ));
+        }
+        if s.text != super::match_text(s.number) {
+            return Err(bad(
+                format!("{at}.text"),
+                format!(
+                    "{:?} is not the printed form of {}: expected {:?}",
+                    s.text,
+                    s.number,
+                    super::match_text(s.number)
+                ),
+            ));
+        }
+        let m = s.edges.len();
+        if m == 0 || s.sides[0].len() != m || s.sides[1].len() != m {
+            return Err(bad(
+                format!("{at}.sides"),
+                format!(
+                    "a seam has its {m} edge(s) on both sides ({} and {} given)",
+                    s.sides[0].len(),
+                    s.sides[1].len()
+                ),
+            ));
+        }
+        for side in 0..2 {
+            for (j, &ci) in s.sides[side].iter().enumerate() {
+                let f = format!("{at}.sides[{side}][{j}]");
+                let Some(c) = net.cuts.get(ci) else {
+                    return Err(bad(
+                        f,
+                        format!(
+                            "cut {ci} does not exist: the net has {} cuts",
+                            net.cuts.len()
+                        ),
+                    ));
+                };
+                let edge = if side == 0 {
+                    s.edges[j]
+                } else {
+                    s.edges[m - 1 - j]
+                };
+                if c.edge != edge {
+                    return Err(bad(
+                        f,
+                        format!(
+                            "cut {ci} is on edge {}, not on the seam's edge {edge}",
+                            c.edge
+                        ),
+                    ));
+                }
+                if c.label != s.number {
+                    return Err(bad(
+                        f,
+                        format!(
+                            "cut {ci} has label {}, not the seam's number {}",
+                            c.label, s.number
+                        ),
+                    ));
+                }
+                if std::mem::replace(&mut used[ci], true) {
+                    return Err(bad(
+                        f,
+                        format!("cut {ci} is in two seams (or twice in one)"),
+                    ));
+                }
             }
         }
     }

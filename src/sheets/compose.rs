@@ -26,11 +26,15 @@ mod footer;
 mod labels;
 mod piece;
 
-pub use dashes::{MIN_DASH_MM, dash_intervals};
+pub use dashes::{MIN_DASH_MM, dash_intervals, valley_dash_intervals};
+pub use draw::oriented_text;
 pub use footer::{BAR_HEIGHT_MM, BAR_LENGTH_MM};
-pub use labels::{PlacedLabel, RUN_CORNER_DEG, SeamLabel, match_text, place_labels, seam_labels};
+pub use labels::{
+    LabelMode, PlacedLabel, Placement, RUN_CORNER_DEG, SeamLabel, match_text, place_labels,
+    seam_labels,
+};
 
-pub use piece::{FOLD_WEB_MM, FoldLine, fold_webs};
+pub use piece::{FOLD_WEB_MM, FoldLine, MIN_PART_LABEL_MM, fold_webs};
 
 use super::drawing::{Drawing, LineStyle, Operation};
 use super::kerf::KerfError;
@@ -43,8 +47,8 @@ use piece::{PieceGeom, piece_geom};
 
 /// Default font size of edge-match numbers (mm, about 8.5 pt).
 pub const DEFAULT_LABEL_MM: f64 = 3.0;
-/// Smallest font size of an edge-match number on a short seam (mm).
-pub const MIN_LABEL_MM: f64 = 1.2;
+/// Smallest font size of an edge-match number (mm): also the smallest `label_mm` accepted.
+pub const MIN_LABEL_MM: f64 = 2.5;
 /// Default font size of part labels (mm).
 pub const DEFAULT_PART_LABEL_MM: f64 = 4.0;
 /// Dash and gap of printed fold lines (mm).
@@ -77,6 +81,8 @@ pub struct ComposeOptions {
     pub label_mm: f64,
     /// Font size of part labels (mm).
     pub part_label_mm: f64,
+    /// Where the edge-match numbers go.
+    pub labels: LabelMode,
 }
 
 impl Default for ComposeOptions {
@@ -86,6 +92,7 @@ impl Default for ComposeOptions {
             free_rotation: true,
             label_mm: DEFAULT_LABEL_MM,
             part_label_mm: DEFAULT_PART_LABEL_MM,
+            labels: LabelMode::Faces,
         }
     }
 }
@@ -252,6 +259,21 @@ fn id_form(name: &str) -> String {
     if s.is_empty() { "tile".into() } else { s }
 }
 
+/// The part label: the net's name (the tile's label and parameters, `warp a0.8 b0.5 n0 50mm`)
+/// or else the tile name, the copy number and, for nets of several pieces, the piece.
+pub fn part_label_text(tile: &str, net: &Net, copy: usize, piece: usize, pieces: usize) -> String {
+    let name = if net.name.trim().is_empty() {
+        tile
+    } else {
+        net.name.trim()
+    };
+    let mut label = format!("{name} #{copy}");
+    if pieces > 1 {
+        label.push_str(&format!(" p{}", piece + 1));
+    }
+    label
+}
+
 /// Shortest decimal form of a length (at most 3 decimals): 0.2 -> "0.2", 0 -> "0".
 pub fn fmt_mm(v: f64) -> String {
     let s = format!("{v:.3}");
@@ -262,10 +284,10 @@ pub fn fmt_mm(v: f64) -> String {
 fn check_options(o: &ComposeOptions) -> Result<(), ComposeError> {
     let bad = |name, value, range| Err(ComposeError::InvalidOption { name, value, range });
     if !(o.label_mm.is_finite() && (MIN_LABEL_MM..=20.0).contains(&o.label_mm)) {
-        return bad("label_mm", o.label_mm, "[1.2, 20] mm");
+        return bad("label_mm", o.label_mm, "[2.5, 20] mm");
     }
-    if !(o.part_label_mm.is_finite() && (MIN_LABEL_MM..=50.0).contains(&o.part_label_mm)) {
-        return bad("part_label_mm", o.part_label_mm, "[1.2, 50] mm");
+    if !(o.part_label_mm.is_finite() && (MIN_PART_LABEL_MM..=50.0).contains(&o.part_label_mm)) {
+        return bad("part_label_mm", o.part_label_mm, "[1.5, 50] mm");
     }
     Ok(())
 }
@@ -323,9 +345,22 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
         let g = if *copies == 0 {
             Vec::new()
         } else {
-            let labels = place_labels(net, seam_labels(net), input.options.label_mm);
+            // Part labels first (their longest text): the numbers keep clear of them.
+            let o = &input.options;
+            let part_labels: Vec<_> = (0..pieces)
+                .map(|p| {
+                    let text = part_label_text(tile, net, *copies, p, pieces);
+                    piece::part_label(&net.pieces[p], &text, o.part_label_mm)
+                })
+                .collect();
+            let reserved: Vec<_> = part_labels
+                .iter()
+                .enumerate()
+                .filter_map(|(p, l)| l.map(|l| (p, l.glyph_box)))
+                .collect();
+            let labels = place_labels(net, seam_labels(net), o.label_mm, o.labels, &reserved);
             (0..pieces)
-                .map(|p| piece_geom(net, p, kerf_mm, tile, &labels))
+                .map(|p| piece_geom(net, p, kerf_mm, tile, &labels.labels, part_labels[p]))
                 .collect::<Result<_, _>>()?
         };
         geoms.push(g);
@@ -344,16 +379,15 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
         });
     }
     let mut jobs: Vec<Job> = Vec::new();
-    for (ni, (tile, _, copies)) in input.nets.iter().enumerate() {
+    for (ni, (tile, net, copies)) in input.nets.iter().enumerate() {
         let multi = geoms[ni].len() > 1;
         for copy in 1..=*copies {
             for (piece, geom) in geoms[ni].iter().enumerate() {
-                let (mut id, mut label) =
-                    (format!("{}-{copy}", ids[ni]), format!("{tile} #{copy}"));
+                let mut id = format!("{}-{copy}", ids[ni]);
                 if multi {
                     id.push_str(&format!("-p{}", piece + 1));
-                    label.push_str(&format!(" p{}", piece + 1));
                 }
+                let label = part_label_text(tile, net, copy, piece, geoms[ni].len());
                 jobs.push(Job {
                     id,
                     label,

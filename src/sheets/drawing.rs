@@ -18,6 +18,8 @@ pub enum Operation {
     FoldMountain,
     /// Score or perforation of valley folds.
     FoldValley,
+    /// Score or perforation of glue-tab hinges (they fold like mountains, on their own layer).
+    TabHinge,
     /// Holes and inner outlines (cut before the outer outlines).
     InnerCut,
     /// Outer outlines of parts, tabs included (cut last, parts drop out).
@@ -31,10 +33,11 @@ pub enum Operation {
 impl Operation {
     /// All operations in cut order (etch and score first, inner cuts, outer cuts last), then
     /// the never-cut layers.
-    pub const ORDER: [Operation; 7] = [
+    pub const ORDER: [Operation; 8] = [
         Operation::Etch,
         Operation::FoldMountain,
         Operation::FoldValley,
+        Operation::TabHinge,
         Operation::InnerCut,
         Operation::OuterCut,
         Operation::TabFill,
@@ -47,6 +50,7 @@ impl Operation {
             Operation::Etch => "etch",
             Operation::FoldMountain => "fold-mountain",
             Operation::FoldValley => "fold-valley",
+            Operation::TabHinge => "tab-hinge",
             Operation::InnerCut => "inner-cut",
             Operation::OuterCut => "outer-cut",
             Operation::Annotation => "annotation",

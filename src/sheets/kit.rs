@@ -30,6 +30,8 @@ pub struct SheetsRequest {
     /// Laser profiles: move valley folds to a mirrored back sheet per sheet, so they are scored
     /// from the back (the operator turns the sheet over left to right).
     pub valleys_from_back: bool,
+    /// Layout settings (label sizes, where the edge-match numbers go, ...).
+    pub options: ComposeOptions,
 }
 
 /// The rendered sheets.
@@ -89,7 +91,7 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
         profile: profile.clone(),
         title: req.title.clone(),
         params_text: req.params_text.clone(),
-        options: ComposeOptions::default(),
+        options: req.options,
     };
     let comp = compose(&input)?;
     let split = req.valleys_from_back && !profile.print;

@@ -127,6 +127,9 @@ pub struct LayerColours {
     pub annotation: String,
     /// Tab fill (print only).
     pub tab_fill: String,
+    /// Glue-tab hinges; a profile without it scores them with the mountain folds.
+    #[serde(default)]
+    pub tab_hinge: Option<String>,
 }
 
 /// A named mapping of layers to colours, and how lines are drawn.
@@ -165,6 +168,7 @@ impl ColourProfile {
             Operation::OuterCut => &c.outer_cut,
             Operation::Annotation => &c.annotation,
             Operation::TabFill => &c.tab_fill,
+            Operation::TabHinge => c.tab_hinge.as_deref().unwrap_or(&c.fold_mountain),
         }
     }
 }

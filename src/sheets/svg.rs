@@ -101,7 +101,9 @@ fn purpose(op: Operation, print: bool) -> &'static str {
     match (op, print) {
         (Operation::Etch, false) => "engrave labels and edge-match numbers",
         (Operation::FoldMountain, false) => "mountain folds (perforate / score)",
-        (Operation::FoldValley, false) => "valley folds (perforate / score)",
+        (Operation::FoldValley, false) => "valley folds (perforate / score, long-short dashes)",
+        (Operation::TabHinge, false) => "glue-tab hinges (perforate / score)",
+        (Operation::TabHinge, true) => "glue-tab hinges (dash-dot)",
         (Operation::InnerCut, false) => "inner cuts",
         (Operation::OuterCut, false) => "outer cuts (last)",
         (Operation::Annotation, false) => "annotation, never cut",

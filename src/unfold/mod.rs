@@ -440,6 +440,7 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
         (net, t, Strategy::Tile)
     };
     arrange(&mut net);
+    net.number_seams();
     let overlaps = prep.count_overlaps(&net);
     drop(prep);
     Ok(Unfolding {

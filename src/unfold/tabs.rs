@@ -6,6 +6,16 @@
 //! edges. A tab that would overlap a face or another tab of its piece is tried on the partner
 //! side, then shrunk (see [`SHRINK`]); if even the smallest tab fits on neither side the edge
 //! is left without a tab and counted in [`TabReport::missing`]. Tabs never overlap anything.
+//!
+//! Every candidate is first trimmed to the face it will be glued under ([`clip`]): carried by
+//! the seam's isometry onto the partner face it must lie inside that face, shrunk by
+//! [`TAB_FACE_MARGIN_MM`], and outside every tab already glued under the same face (edges are
+//! visited in id order, so earlier edges keep their tabs whole: deterministic). Edges with one
+//! side only (an open mesh's boundary) have nothing to be glued to and get no tab
+//! ([`TabReport::open`]).
+
+mod clip;
+pub use clip::{GlueRegion, TAB_FACE_MARGIN_MM};
 
 use super::Prepared;
 use super::overlap::{Grid, OVERLAP_EPS_MM, Tri};
@@ -48,6 +58,8 @@ pub struct TabReport {
     pub missing: usize,
     /// Cut edges shorter than two [`MIN_TAB_MM`]: too short for any tab, so none is tried.
     pub short: usize,
+    /// Open-boundary edges (one side only): nothing to glue to, so no tab.
+    pub open: usize,
 }
 
 /// Triangles of a simple polygon (ear clipping).
@@ -120,8 +132,20 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
         }
     }
     let mut tab_edge: Vec<usize> = Vec::new();
+    // Where every face is placed, and the tabs glued under it so far (in its coordinates).
+    let mut placed_at: Vec<Option<(usize, usize)>> = vec![None; nfaces];
+    for (pi, p) in net.pieces.iter().enumerate() {
+        for (k, f) in p.faces.iter().enumerate() {
+            placed_at[f.face] = Some((pi, k));
+        }
+    }
+    let mut under: Vec<Vec<Vec<DVec2>>> = vec![Vec::new(); nfaces];
     for (edge, s) in sides.iter().enumerate() {
         if s.is_empty() {
+            continue;
+        }
+        if s.len() < 2 {
+            report.open += 1;
             continue;
         }
         let [u, v] = prep.topo.edges[edge].v;
@@ -139,6 +163,17 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
             }
         };
         // Sides in cut order (the lower face first), so the choice is deterministic.
+        let regions: Vec<Option<GlueRegion>> = s
+            .iter()
+            .map(|&ci| {
+                let c = &net.cuts[ci];
+                let other = s.iter().copied().find(|&o| o != ci)?;
+                let p = &net.cuts[other];
+                let (pp, pk) = placed_at[p.face]?;
+                let poly = &net.pieces[pp].faces[pk].polygon;
+                Some(GlueRegion::new(c.a, c.b, p.a, p.b, poly, &under[p.face]))
+            })
+            .collect();
         let mut placed = false;
         let tries = [true, false].into_iter().flat_map(|clear| {
             SHRINK
@@ -147,10 +182,16 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
                 .flat_map(move |(k, f)| BASES.iter().map(move |b| (clear, k, *f, *b)))
         });
         'outer: for (clear, k, factor, (s0, s1)) in tries {
-            for &ci in s {
+            for (si, &ci) in s.iter().enumerate() {
                 let c = &net.cuts[ci];
                 let (a, b) = (c.a.lerp(c.b, s0), c.a.lerp(c.b, s1));
                 let Some(poly) = tab_polygon(a, b, tab_mm * factor) else {
+                    continue;
+                };
+                let Some(region) = &regions[si] else {
+                    continue;
+                };
+                let Some(poly) = region.clip(&poly, 2.0 * MIN_TAB_MM) else {
                     continue;
                 };
                 let tris = polygon_tris(&poly);
@@ -173,6 +214,9 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
                     grids[piece].insert(nfaces + tab_edge.len(), t);
                 }
                 tab_edge.push(edge);
+                let partner_face = net.cuts[s[1 - si]].face;
+                under[partner_face]
+                    .push(poly.iter().map(|&p| region.to_partner.apply(p)).collect());
                 net.pieces[piece].tabs.push(Tab {
                     edge,
                     face,

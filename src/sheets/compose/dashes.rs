@@ -11,9 +11,20 @@
 //! 4. `A < MIN_DASH_MM`: fallback, the middle third of the fold (the bridges shrink to `L / 3`
 //!    each, never below the web clearances) if that is at least `MIN_DASH_MM` long.
 //! 5. Otherwise the fold gets no dash at all and is counted in the report: fold it by hand.
+//!
+//! **Valley folds** get their own pattern so that a laser-cut part tells a folder which way to
+//! fold ([`valley_dash_intervals`]): long and short dashes alternate (`— - — - —`), the short
+//! ones [`VALLEY_SHORT_FRACTION`] of a dash (at least [`MIN_DASH_MM`]), the long ones stretched
+//! to fill the fold; a continuous treatment (`gap = 0`) becomes dashes with [`VALLEY_GAP_MM`]
+//! gaps. Folds too short for three dashes keep the mountain pattern.
 
 /// Shortest dash (mm) worth sending to a laser.
 pub const MIN_DASH_MM: f64 = 0.5;
+
+/// Length of a valley fold's short dashes, as a fraction of the material's dash.
+pub const VALLEY_SHORT_FRACTION: f64 = 0.3;
+/// Gap (mm) of a valley fold on a material scored continuously (`gap = 0`).
+pub const VALLEY_GAP_MM: f64 = 1.0;
 
 /// Relative slack when counting how many dashes fit, so rounding cannot drop one.
 const COUNT_SLACK: f64 = 1e-9;
@@ -57,6 +68,39 @@ pub fn dash_intervals(
         return vec![(s, e)];
     }
     Vec::new()
+}
+
+/// Dashes of a valley fold (see the module docs): long and short dashes alternating, starting
+/// and ending with a long one, within the same bridges and webs as [`dash_intervals`].
+pub fn valley_dash_intervals(
+    len: f64,
+    dash: f64,
+    gap: f64,
+    bridge: f64,
+    web: [f64; 2],
+) -> Vec<(f64, f64)> {
+    let plain = dash_intervals(len, dash, gap, bridge, web);
+    if plain.is_empty() || !(dash > 0.0) {
+        return plain;
+    }
+    let gap = if gap > 0.0 { gap } else { VALLEY_GAP_MM };
+    let short = (VALLEY_SHORT_FRACTION * dash).max(MIN_DASH_MM);
+    let (s0, e0) = (plain[0].0, plain[plain.len() - 1].1);
+    let avail = e0 - s0;
+    // m = 2k + 1 dashes: k + 1 long (>= dash), k short, 2k gaps.
+    let k = ((avail - dash) / (dash + short + 2.0 * gap) + COUNT_SLACK).floor();
+    if !(k >= 1.0) {
+        return plain;
+    }
+    let long = (avail - k * short - 2.0 * k * gap) / (k + 1.0);
+    let mut out = Vec::with_capacity(2 * k as usize + 1);
+    let mut x = s0;
+    for i in 0..(2 * k as usize + 1) {
+        let d = if i % 2 == 0 { long } else { short };
+        out.push((x, x + d));
+        x += d + gap;
+    }
+    out
 }
 
 #[cfg(test)]
@@ -118,6 +162,32 @@ mod tests {
         assert_eq!(
             dash_intervals(10.0, 3.0, 2.0, 0.5, [4.0, 4.0]),
             vec![(4.0, 6.0)]
+        );
+    }
+
+    #[test]
+    fn valleys_alternate_long_and_short() {
+        // 50 mm, 3/2 dashes, 2 mm bridges: A = 46, k = floor(43 / 7.9) = 5: 11 dashes.
+        let v = valley_dash_intervals(50.0, 3.0, 2.0, 2.0, NO_WEB);
+        assert_eq!(v.len(), 11);
+        assert!((v[0].0 - 2.0).abs() < 1e-12 && (v[10].1 - 48.0).abs() < 1e-9);
+        for (i, (a, b)) in v.iter().enumerate() {
+            let d = b - a;
+            if i % 2 == 0 {
+                assert!(d >= 3.0 - 1e-12, "long {d}");
+            } else {
+                assert!((d - 0.9).abs() < 1e-12, "short {d}");
+            }
+        }
+        for w in v.windows(2) {
+            assert!((w[1].0 - w[0].1 - 2.0).abs() < 1e-9);
+        }
+        // Continuous scoring: valleys get gaps; a short fold keeps the plain pattern.
+        let c = valley_dash_intervals(30.0, 10.0, 0.0, 2.0, NO_WEB);
+        assert!(c.len() >= 3 && (c[1].0 - c[0].1 - VALLEY_GAP_MM).abs() < 1e-9);
+        assert_eq!(
+            valley_dash_intervals(8.0, 3.0, 2.0, 2.0, NO_WEB),
+            dash_intervals(8.0, 3.0, 2.0, 2.0, NO_WEB)
         );
     }
 

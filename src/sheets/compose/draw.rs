@@ -1,44 +1,47 @@
 //! Drawing one placed part: outline, holes and slits, fold dashes (laser) or styled fold lines
 //! (print), tab fills (print), edge-match numbers and the part label.
 
+use super::dashes::valley_dash_intervals;
 use super::piece::PieceGeom;
-use super::{
-    CAP_HEIGHT_EM, ComposeInput, LABEL_GAP_EM, MIN_LABEL_MM, PRINT_DASH_MM, PRINT_GAP_MM,
-    PlacedLabel, TEXT_ADVANCE_EM, dash_intervals,
-};
+use super::{CAP_HEIGHT_EM, ComposeInput, PRINT_DASH_MM, PRINT_GAP_MM, dash_intervals};
 use crate::net::FoldKind;
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use crate::sheets::nest::Placed;
-use crate::unfold::geom2::centroid;
 use glam::DVec2;
 
-/// An edge label standing on `a -> b` at `m` (net coordinates, face on the left), upright on
-/// the sheet.
-fn edge_label(pl: &Placed, l: &PlacedLabel, part: &str) -> TextItem {
-    let (a, b, m, size) = (l.label.a, l.label.b, l.at, l.size_mm);
-    let (sa, sb) = (pl.to_sheet(a), pl.to_sheet(b));
-    let n_net = (b - a).perp().normalize_or_zero();
-    let inward = (pl.to_sheet(m + n_net) - pl.to_sheet(m)).normalize_or_zero();
-    let d = sb - sa;
-    let mut deg = d.y.atan2(d.x).to_degrees();
-    // Upright: the baseline runs left to right (within a quarter turn either way); turned
-    // text has its glyph tops towards the edge, so its baseline sits a cap height deeper.
-    let flipped = !(deg > -90.0 && deg <= 90.0);
-    if flipped {
-        deg = if deg > 0.0 { deg - 180.0 } else { deg + 180.0 };
+/// A text centred at `centre` (net coordinates) with its baseline along `along` and its glyph
+/// tops towards `up`, upright on the sheet (a baseline running right to left is turned half
+/// round about the centre: the glyph box stays where it is).
+pub fn oriented_text(
+    pl: &Placed,
+    centre: DVec2,
+    along: DVec2,
+    up: DVec2,
+    size: f64,
+    text: &str,
+    part: &str,
+) -> TextItem {
+    let c = pl.to_sheet(centre);
+    let mut al = (pl.to_sheet(centre + along) - c).normalize_or_zero();
+    // The glyph tops of text rotated so that its baseline runs along `al` (y down).
+    let tops = |al: DVec2| DVec2::new(al.y, -al.x);
+    let up_s = (pl.to_sheet(centre + up) - c).normalize_or_zero();
+    if tops(al).dot(up_s) < 0.0 {
+        al = -al;
     }
-    let depth = if flipped {
-        LABEL_GAP_EM + CAP_HEIGHT_EM
-    } else {
-        LABEL_GAP_EM
-    };
+    // Upright: the baseline runs left to right (within a quarter turn either way).
+    let deg = al.y.atan2(al.x).to_degrees();
+    if !(deg > -90.0 - 1e-9 && deg <= 90.0 + 1e-9) {
+        al = -al;
+    }
+    let deg = al.y.atan2(al.x).to_degrees();
     TextItem {
         op: Operation::Etch,
-        pos: pl.to_sheet(m) + inward * depth * size,
+        pos: c - tops(al) * (0.5 * CAP_HEIGHT_EM * size),
         size_mm: size,
         rotate_deg: deg,
         anchor: Anchor::Middle,
-        text: l.label.text.clone(),
+        text: text.to_string(),
         part: Some(part.to_string()),
     }
 }
@@ -93,9 +96,10 @@ pub(super) fn draw_part(
     let mut undashed = 0;
     for f in &g.folds {
         let (a, b, kind) = (f.a, f.b, f.kind);
-        let op = match kind {
-            FoldKind::Mountain => Operation::FoldMountain,
-            FoldKind::Valley => Operation::FoldValley,
+        let op = match (f.hinge, kind) {
+            (true, _) => Operation::TabHinge,
+            (false, FoldKind::Mountain) => Operation::FoldMountain,
+            (false, FoldKind::Valley) => Operation::FoldValley,
         };
         let (sa, sb) = (pl.to_sheet(a), pl.to_sheet(b));
         if print {
@@ -108,7 +112,11 @@ pub(super) fn draw_part(
             continue;
         }
         let len = sa.distance(sb);
-        let dashes = dash_intervals(len, m.dash_mm, m.gap_mm, m.bridge_mm, f.web);
+        let dashes = if op == Operation::FoldValley {
+            valley_dash_intervals(len, m.dash_mm, m.gap_mm, m.bridge_mm, f.web)
+        } else {
+            dash_intervals(len, m.dash_mm, m.gap_mm, m.bridge_mm, f.web)
+        };
         if dashes.is_empty() {
             undashed += 1;
         }
@@ -118,32 +126,27 @@ pub(super) fn draw_part(
                 .push(line(op, sa + u * s, sa + u * e, LineStyle::Solid, id));
         }
     }
-    let o = &input.options;
     for l in &g.labels {
-        d.texts.push(edge_label(pl, l, id));
+        d.texts.push(oriented_text(
+            pl, l.centre, l.along, l.up, l.size_mm, &l.text, id,
+        ));
+        if let Some([p, q]) = l.leader {
+            let (p, q) = (pl.to_sheet(p), pl.to_sheet(q));
+            d.paths
+                .push(line(Operation::Etch, p, q, LineStyle::Solid, id));
+        }
     }
-    if !g.big_face.is_empty() {
-        let pts: Vec<DVec2> = g.big_face.iter().map(|&p| pl.to_sheet(p)).collect();
-        let lo = pts
-            .iter()
-            .fold(DVec2::splat(f64::INFINITY), |a, p| a.min(*p));
-        let hi = pts
-            .iter()
-            .fold(DVec2::splat(f64::NEG_INFINITY), |a, p| a.max(*p));
-        let fit = 0.6 * (hi.x - lo.x) / (label.chars().count() as f64 * TEXT_ADVANCE_EM);
-        let size = fit
-            .min(0.3 * (hi.y - lo.y))
-            .clamp(MIN_LABEL_MM, o.part_label_mm);
-        let c = pl.to_sheet(centroid(&g.big_face));
-        d.texts.push(TextItem {
-            op: Operation::Etch,
-            pos: c + DVec2::new(0.0, 0.5 * CAP_HEIGHT_EM * size),
-            size_mm: size,
-            rotate_deg: 0.0,
-            anchor: Anchor::Middle,
-            text: label.to_string(),
-            part: Some(id.to_string()),
-        });
+    if let Some(pl_label) = &g.part_label {
+        let p = pl_label;
+        d.texts.push(oriented_text(
+            pl,
+            p.centre,
+            p.along,
+            p.along.perp(),
+            p.size_mm,
+            label,
+            id,
+        ));
     }
     undashed
 }

@@ -1,209 +1,219 @@
-//! Edge-match labels: one number per glued seam on both of its sides.
+//! Where the edge-match numbers go: one number per side of every glued seam.
 //!
-//! A *seam run* is a maximal chain of cut sides of one piece that follow each other along the
-//! outline (shared endpoint, turning by at most [`RUN_CORNER_DEG`]) while their partner sides
-//! follow each other too, in reverse, on the other piece (or elsewhere on the same one). A
-//! smoothed tile cuts a curve into hundreds of sub-millimetre edges; labelling runs instead of
-//! edges keeps one readable number per seam. A run shows the smallest `Cut::label` of its
-//! edges, and its partner run shows the same number. The text of a number that reads as a
-//! different number upside down (6 and 9, 68, 91, ...) gets a trailing "." (see
-//! [`match_text`]).
+//! The numbering itself is the net's ([`crate::net::seams`], stored in `net.json`); this module
+//! only places it. Each side of a seam gets one label ([`seam_labels`]), which
+//! [`place_labels`] puts, in order of preference:
 //!
-//! [`place_labels`] then chooses where along its edge and how large each number is: the
-//! glyph box (text width by cap height, [`LABEL_GAP_EM`] off the edge, inside the face) must
-//! lie inside the face and clear of the piece's other numbers; positions nearer the middle and
-//! larger sizes are tried first, down to [`MIN_LABEL_MM`]. A number that fits nowhere goes at
-//! the middle in the smallest size.
+//! 1. standing on one of the side's edges (positions nearer the middle of the seam first),
+//!    inside that edge's face (mode `faces`) or inside that edge's glue tab (mode `tabs`, on
+//!    the tabbed side: hidden once glued; the other side's number stays on its face);
+//! 2. on the side's tab (mode `faces`) or face (mode `tabs`) instead;
+//! 3. inside another face of the piece near the seam, with a leader line to the seam;
+//! 4. when nothing is free: at the middle of the seam at the smallest size (counted in
+//!    [`Placement::crowded`]).
+//!
+//! A label fits when its glyph box (text width by cap height), grown by [`FOLD_CLEAR_EM`],
+//! lies inside its face or tab (so it keeps clear of fold lines, cut lines and tab hinges) and
+//! keeps at least one character height ([`CAP_HEIGHT_EM`] of the larger size) from every other
+//! label and from the part label of its piece, so that no two numbers read as one. Sizes from
+//! the requested size down to [`MIN_LABEL_MM`] are tried.
 
 use super::super::kerf::point_in_ring;
 use super::{CAP_HEIGHT_EM, LABEL_GAP_EM, MIN_LABEL_MM, TEXT_ADVANCE_EM};
 use crate::net::Net;
+use crate::unfold::geom2::centroid;
 use glam::DVec2;
 
-/// Positions along the edge (fractions of its length) tried for a label, in order.
-pub const LABEL_POSITIONS: [f64; 7] = [0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8];
+pub use crate::net::match_text;
+pub use crate::net::seams::RUN_CORNER_DEG;
+
+/// Positions along the seam (fractions of its length) tried for a label, in order.
+pub const LABEL_POSITIONS: [f64; 9] = [0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9];
 /// Factor between successive label sizes tried.
 pub const LABEL_SHRINK: f64 = 0.85;
+/// Clearance (fraction of the font size) a glyph box keeps from the outline of its face or
+/// tab: fold lines and cuts never touch a number.
+pub const FOLD_CLEAR_EM: f64 = 0.2;
+/// Faces of the piece tried for a label with a leader line, nearest first.
+pub const LEADER_FACES: usize = 24;
 
-/// A vertex turning by more than this (degrees) ends a seam run.
-pub const RUN_CORNER_DEG: f64 = 30.0;
-/// Endpoints closer than this (mm) are the same vertex of the outline.
-pub const SAME_POINT_MM: f64 = 1e-6;
+/// Where the numbers go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LabelMode {
+    /// On the faces, next to their edge (default).
+    #[default]
+    Faces,
+    /// On the glue tab where the side has one (hidden once glued), else on the face.
+    Tabs,
+    /// No numbers.
+    None,
+}
 
-/// Where one edge-match number goes, in net coordinates (the face lies left of `a -> b`).
+impl LabelMode {
+    /// The setting's values, as written in jobs and on the command line.
+    pub const NAMES: [&'static str; 3] = ["faces", "tabs", "none"];
+
+    /// Parses `faces`, `tabs` or `none`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "faces" => Some(Self::Faces),
+            "tabs" => Some(Self::Tabs),
+            "none" => Some(Self::None),
+            _ => None,
+        }
+    }
+
+    /// The name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Faces => "faces",
+            Self::Tabs => "tabs",
+            Self::None => "none",
+        }
+    }
+}
+
+/// One edge of a seam side, with what a label on it may stand in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabelEdge {
+    /// The edge, in its face's loop order (the face lies left of `a -> b`).
+    pub a: DVec2,
+    /// The edge.
+    pub b: DVec2,
+    /// The face polygon.
+    pub face: Vec<DVec2>,
+    /// The glue tab on this side of the edge, if any (it lies right of `a -> b`).
+    pub tab: Option<Vec<DVec2>>,
+}
+
+/// The label of one side of a seam.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeamLabel {
     /// The piece.
     pub piece: usize,
-    /// The face the label is printed on.
-    pub face: usize,
-    /// The edge the label stands on (the run's middle edge).
-    pub a: DVec2,
-    /// The edge the label stands on.
-    pub b: DVec2,
-    /// Total length of the run (mm).
+    /// Index of the seam in `net.seams`.
+    pub seam: usize,
+    /// Which side (0 or 1).
+    pub side: usize,
+    /// The side's edges in outline order.
+    pub edges: Vec<LabelEdge>,
+    /// Total length of the side (mm).
     pub run_mm: f64,
     /// The text (number, marked if ambiguous upside down).
     pub text: String,
 }
 
-/// The digit seen upside down, if it is a digit.
-fn turned(c: char) -> Option<char> {
-    match c {
-        '0' | '1' | '8' => Some(c),
-        '6' => Some('9'),
-        '9' => Some('6'),
-        _ => None,
-    }
-}
-
-/// The printed text of an edge-match number: a trailing "." when the number turned half way
-/// round reads as a different number ("6." vs "9.", "16." vs "91."), so the dot shows where
-/// the bottom right is.
-pub fn match_text(n: usize) -> String {
-    let s = n.to_string();
-    let rotated: Option<String> = s.chars().rev().map(turned).collect();
-    match rotated {
-        Some(r) if r != s => format!("{s}."),
-        _ => s,
-    }
-}
-
-/// The seam labels of every piece of a net, in a deterministic order (by piece, then by the
-/// first cut side of the run in `net.cuts` order).
-pub fn seam_labels(net: &Net) -> Vec<SeamLabel> {
-    let cuts = &net.cuts;
-    let n = cuts.len();
-    // The partner side of every cut side (same edge id, other entry).
-    let mut by_edge: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
-    for (i, c) in cuts.iter().enumerate() {
-        by_edge.entry(c.edge).or_default().push(i);
-    }
-    let partner: Vec<Option<usize>> = (0..n)
-        .map(|i| {
-            let sides = &by_edge[&cuts[i].edge];
-            (sides.len() == 2).then(|| if sides[0] == i { sides[1] } else { sides[0] })
-        })
-        .collect();
-    let cos_corner = RUN_CORNER_DEG.to_radians().cos();
-    let same = |p: DVec2, q: DVec2| p.distance(q) <= SAME_POINT_MM;
-    let dir = |i: usize| (cuts[i].b - cuts[i].a).normalize_or_zero();
-    // j follows i when i ends where j starts, both sides turn gently, and the partners chain
-    // the other way. Ambiguous successors (a pinch vertex) end the run.
-    let follows = |i: usize, j: usize| -> bool {
-        let (ci, cj) = (&cuts[i], &cuts[j]);
-        if i == j || ci.piece != cj.piece || !same(ci.b, cj.a) || dir(i).dot(dir(j)) < cos_corner {
-            return false;
-        }
-        match (partner[i], partner[j]) {
-            (Some(pi), Some(pj)) => {
-                cuts[pi].piece == cuts[pj].piece && same(cuts[pj].b, cuts[pi].a)
-            }
-            _ => false,
-        }
-    };
-    let mut next: Vec<Option<usize>> = vec![None; n];
-    let mut prev_count = vec![0usize; n];
-    for (i, slot) in next.iter_mut().enumerate() {
-        let mut cands = (0..n).filter(|&j| follows(i, j));
-        if let (Some(j), None) = (cands.next(), cands.next()) {
-            *slot = Some(j);
-            prev_count[j] += 1;
-        }
-    }
-    // A side with two predecessors is ambiguous: cut both links.
-    for slot in next.iter_mut() {
-        if slot.is_some_and(|j| prev_count[j] > 1) {
-            *slot = None;
-        }
-    }
-    let mut has_prev = vec![false; n];
-    for j in next.iter().flatten() {
-        has_prev[*j] = true;
-    }
-    let mut seen = vec![false; n];
-    let mut runs: Vec<Vec<usize>> = Vec::new();
-    // Open runs start at a side without predecessor; what is left are closed loops.
-    for pass in 0..2 {
-        for start in 0..n {
-            if seen[start] || (pass == 0 && has_prev[start]) {
-                continue;
-            }
-            let mut run = Vec::new();
-            let mut i = start;
-            while !seen[i] {
-                seen[i] = true;
-                run.push(i);
-                match next[i] {
-                    Some(j) => i = j,
-                    None => break,
-                }
-            }
-            runs.push(run);
-        }
-    }
-    let mut labels: Vec<(usize, usize, SeamLabel)> = runs
-        .into_iter()
-        .map(|run| {
-            let len = |i: usize| cuts[i].a.distance(cuts[i].b);
-            let run_mm: f64 = run.iter().map(|&i| len(i)).sum();
-            let mut acc = 0.0;
-            let mut mid = run[0];
-            for &i in &run {
-                mid = i;
-                acc += len(i);
-                if acc >= 0.5 * run_mm {
-                    break;
-                }
-            }
-            let number = run.iter().map(|&i| cuts[i].label).min().unwrap_or(0);
-            let c = &cuts[mid];
-            let first = run.iter().copied().min().unwrap_or(0);
-            (
-                c.piece,
-                first,
-                SeamLabel {
-                    piece: c.piece,
-                    face: c.face,
-                    a: c.a,
-                    b: c.b,
-                    run_mm,
-                    text: match_text(number),
-                },
-            )
-        })
-        .collect();
-    labels.sort_by_key(|(piece, first, _)| (*piece, *first));
-    labels.into_iter().map(|(_, _, l)| l).collect()
-}
-
-/// A seam label with its place: the glyph box stands on the edge at `at`, inside the face.
+/// A placed label, in net coordinates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlacedLabel {
-    /// The label.
-    pub label: SeamLabel,
-    /// The point on the edge under the text's centre (net coordinates).
-    pub at: DVec2,
+    /// The piece.
+    pub piece: usize,
+    /// Index of the seam in `net.seams`.
+    pub seam: usize,
+    /// Which side.
+    pub side: usize,
+    /// The text.
+    pub text: String,
+    /// Centre of the glyph box.
+    pub centre: DVec2,
+    /// Unit direction of the baseline.
+    pub along: DVec2,
+    /// Unit direction from the baseline to the glyph tops (perpendicular to `along`).
+    pub up: DVec2,
     /// Font size (mm).
     pub size_mm: f64,
+    /// A leader line from the label to its seam (the label is not next to its edge).
+    pub leader: Option<[DVec2; 2]>,
 }
 
-/// The glyph box of a label centred at `at` on the edge a -> b (face on the left).
-fn glyph_box(a: DVec2, b: DVec2, at: DVec2, text: &str, size: f64) -> [DVec2; 4] {
-    let u = (b - a).normalize_or_zero();
-    let n = u.perp();
-    let half = 0.5 * text.chars().count() as f64 * TEXT_ADVANCE_EM * size;
-    let (near, far) = (LABEL_GAP_EM * size, (LABEL_GAP_EM + CAP_HEIGHT_EM) * size);
+impl PlacedLabel {
+    /// The glyph box (4 corners).
+    pub fn glyph_box(&self) -> [DVec2; 4] {
+        glyph_box(
+            self.centre,
+            self.along,
+            self.up,
+            &self.text,
+            self.size_mm,
+            0.0,
+        )
+    }
+}
+
+/// The placement of every label of a net.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Placement {
+    /// The labels, in [`seam_labels`] order.
+    pub labels: Vec<PlacedLabel>,
+    /// Labels that found no free spot and were put at the middle of their seam anyway.
+    pub crowded: usize,
+    /// Labels placed away from their seam with a leader line.
+    pub leaders: usize,
+}
+
+/// The labels of every seam side of a net, in order (seam, then side).
+pub fn seam_labels(net: &Net) -> Vec<SeamLabel> {
+    let seams = net.seams_or_numbered();
+    let face_of = |piece: usize, face: usize| -> Vec<DVec2> {
+        net.pieces
+            .get(piece)
+            .and_then(|p| p.faces.iter().find(|f| f.face == face))
+            .map(|f| f.polygon.clone())
+            .unwrap_or_default()
+    };
+    let tab_of = |piece: usize, face: usize, edge: usize| -> Option<Vec<DVec2>> {
+        net.pieces.get(piece).and_then(|p| {
+            p.tabs
+                .iter()
+                .find(|t| t.face == face && t.edge == edge)
+                .map(|t| t.polygon.clone())
+        })
+    };
+    let mut out = Vec::new();
+    for (si, s) in seams.iter().enumerate() {
+        for side in 0..2 {
+            let Some(&first) = s.sides[side].first() else {
+                continue;
+            };
+            let edges: Vec<LabelEdge> = s.sides[side]
+                .iter()
+                .map(|&ci| {
+                    let c = &net.cuts[ci];
+                    LabelEdge {
+                        a: c.a,
+                        b: c.b,
+                        face: face_of(c.piece, c.face),
+                        tab: tab_of(c.piece, c.face, c.edge),
+                    }
+                })
+                .collect();
+            out.push(SeamLabel {
+                piece: net.cuts[first].piece,
+                seam: si,
+                side,
+                run_mm: edges.iter().map(|e| e.a.distance(e.b)).sum(),
+                edges,
+                text: s.text.clone(),
+            });
+        }
+    }
+    out
+}
+
+/// The glyph box centred at `c`, grown by `grow` mm on every side.
+fn glyph_box(c: DVec2, along: DVec2, up: DVec2, text: &str, size: f64, grow: f64) -> [DVec2; 4] {
+    let hw = 0.5 * text.chars().count() as f64 * TEXT_ADVANCE_EM * size + grow;
+    let hh = 0.5 * CAP_HEIGHT_EM * size + grow;
     [
-        at - u * half + n * near,
-        at + u * half + n * near,
-        at + u * half + n * far,
-        at - u * half + n * far,
+        c - along * hw - up * hh,
+        c + along * hw - up * hh,
+        c + along * hw + up * hh,
+        c - along * hw + up * hh,
     ]
 }
 
 /// True when two convex quadrilaterals overlap (separating axis test).
-fn boxes_overlap(p: &[DVec2; 4], q: &[DVec2; 4]) -> bool {
+pub fn boxes_overlap(p: &[DVec2; 4], q: &[DVec2; 4]) -> bool {
     for poly in [p, q] {
         for i in 0..4 {
             let axis = (poly[(i + 1) % 4] - poly[i]).perp();
@@ -223,156 +233,284 @@ fn boxes_overlap(p: &[DVec2; 4], q: &[DVec2; 4]) -> bool {
     true
 }
 
+fn segments_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let o = |p: DVec2, q: DVec2, r: DVec2| (q - p).perp_dot(r - p);
+    let (d1, d2) = (o(a, b, c), o(a, b, d));
+    let (d3, d4) = (o(c, d, a), o(c, d, b));
+    d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && (d1 != 0.0 || d2 != 0.0)
+}
+
+/// True when the quadrilateral lies inside the simple polygon (corners inside, no edge of the
+/// polygon crossing it).
+pub fn quad_inside(q: &[DVec2; 4], poly: &[DVec2]) -> bool {
+    if poly.len() < 3 || !q.iter().all(|&c| point_in_ring(c, poly)) {
+        return false;
+    }
+    let n = poly.len();
+    (0..n).all(|i| {
+        let (p0, p1) = (poly[i], poly[(i + 1) % n]);
+        (0..4).all(|k| !segments_cross(p0, p1, q[k], q[(k + 1) % 4]))
+    })
+}
+
+/// Labels already placed, per piece, with their size (for the one-character-height gap).
+struct Taken {
+    boxes: Vec<(usize, [DVec2; 4], f64)>,
+}
+
+impl Taken {
+    fn clear(
+        &self,
+        piece: usize,
+        c: DVec2,
+        along: DVec2,
+        up: DVec2,
+        text: &str,
+        size: f64,
+    ) -> bool {
+        self.boxes.iter().all(|(p, other, s)| {
+            *p != piece || {
+                let gap = CAP_HEIGHT_EM * size.max(*s);
+                !boxes_overlap(&glyph_box(c, along, up, text, size, gap), other)
+            }
+        })
+    }
+}
+
+/// A label standing on edge `a -> b` at `at`, on the face side (`inward` true) or the tab side.
+fn on_edge(a: DVec2, b: DVec2, at: DVec2, inward: bool, size: f64) -> (DVec2, DVec2, DVec2) {
+    let along = (b - a).normalize_or_zero();
+    let left = along.perp();
+    let up = if inward { left } else { -left };
+    let centre = at + up * (LABEL_GAP_EM + 0.5 * CAP_HEIGHT_EM) * size;
+    (centre, along, up)
+}
+
+/// The point at fraction `t` of a side's length, and the index of its edge.
+fn point_at(edges: &[LabelEdge], run_mm: f64, t: f64) -> (usize, DVec2) {
+    let target = t * run_mm;
+    let mut acc = 0.0;
+    for (k, e) in edges.iter().enumerate() {
+        let len = e.a.distance(e.b);
+        if acc + len >= target || k + 1 == edges.len() {
+            let u = if len > 0.0 {
+                ((target - acc) / len).clamp(0.0, 1.0)
+            } else {
+                0.5
+            };
+            return (k, e.a.lerp(e.b, u));
+        }
+        acc += len;
+    }
+    (0, DVec2::ZERO)
+}
+
 /// Chooses position and size of every label (see the module docs). `max_mm` is the largest
-/// font size; a label is also no longer than 0.9 of its seam run.
-pub fn place_labels(net: &Net, labels: Vec<SeamLabel>, max_mm: f64) -> Vec<PlacedLabel> {
-    let mut placed: Vec<(usize, [DVec2; 4])> = Vec::new();
-    let mut out = Vec::with_capacity(labels.len());
+/// font size (at least [`MIN_LABEL_MM`]); `reserved` are boxes (piece, corners) numbers keep
+/// clear of, such as part labels.
+pub fn place_labels(
+    net: &Net,
+    labels: Vec<SeamLabel>,
+    max_mm: f64,
+    mode: LabelMode,
+    reserved: &[(usize, [DVec2; 4])],
+) -> Placement {
+    let mut out = Placement::default();
+    if mode == LabelMode::None {
+        return out;
+    }
+    let max_mm = max_mm.max(MIN_LABEL_MM);
+    let mut taken = Taken {
+        boxes: reserved
+            .iter()
+            .map(|(p, b)| (*p, *b, MIN_LABEL_MM))
+            .collect(),
+    };
+    let mut sizes = vec![max_mm];
+    while *sizes.last().expect("one size") > MIN_LABEL_MM {
+        let s = (sizes.last().expect("one size") * LABEL_SHRINK).max(MIN_LABEL_MM);
+        sizes.push(s);
+    }
     for l in labels {
-        let face = net
-            .pieces
-            .get(l.piece)
-            .and_then(|p| p.faces.iter().find(|f| f.face == l.face))
-            .map(|f| f.polygon.as_slice())
-            .unwrap_or(&[]);
-        let chars = l.text.chars().count().max(1) as f64;
-        let fit = 0.9 * l.run_mm / (chars * TEXT_ADVANCE_EM);
-        let mut size = fit.min(max_mm).max(MIN_LABEL_MM);
-        let mut choice = None;
-        'search: loop {
-            for t in LABEL_POSITIONS {
-                let at = l.a.lerp(l.b, t);
-                let gb = glyph_box(l.a, l.b, at, &l.text, size);
-                let centre = 0.25 * (gb[0] + gb[1] + gb[2] + gb[3]);
-                let inside = [gb[0], gb[1], gb[2], gb[3], centre]
-                    .iter()
-                    .all(|&c| point_in_ring(c, face));
-                let clear = placed
-                    .iter()
-                    .all(|(piece, other)| *piece != l.piece || !boxes_overlap(&gb, other));
-                if inside && clear {
-                    choice = Some((at, size, gb));
-                    break 'search;
+        let fits = |c: DVec2, al: DVec2, up: DVec2, size: f64, poly: &[DVec2], taken: &Taken| {
+            let grown = glyph_box(c, al, up, &l.text, size, FOLD_CLEAR_EM * size);
+            quad_inside(&grown, poly) && taken.clear(l.piece, c, al, up, &l.text, size)
+        };
+        // 1 and 2: on an edge of the side, in its face or its tab.
+        let tab_first = mode == LabelMode::Tabs;
+        let mut choice: Option<(DVec2, DVec2, DVec2, f64, Option<[DVec2; 2]>)> = None;
+        'edge: for on_tab in [tab_first, !tab_first] {
+            for &size in &sizes {
+                for t in LABEL_POSITIONS {
+                    let (k, at) = point_at(&l.edges, l.run_mm, t);
+                    let e = &l.edges[k];
+                    let poly: &[DVec2] = if on_tab {
+                        match &e.tab {
+                            Some(p) => p,
+                            None => continue,
+                        }
+                    } else {
+                        &e.face
+                    };
+                    let (c, al, up) = on_edge(e.a, e.b, at, !on_tab, size);
+                    if fits(c, al, up, size, poly, &taken) {
+                        choice = Some((c, al, up, size, None));
+                        break 'edge;
+                    }
                 }
             }
-            if size <= MIN_LABEL_MM {
-                break;
-            }
-            size = (size * LABEL_SHRINK).max(MIN_LABEL_MM);
         }
-        let (at, size, gb) = choice.unwrap_or_else(|| {
-            let at = 0.5 * (l.a + l.b);
-            (
-                at,
-                MIN_LABEL_MM,
-                glyph_box(l.a, l.b, at, &l.text, MIN_LABEL_MM),
-            )
+        // 3: in a face of the piece near the seam, with a leader line.
+        if choice.is_none() {
+            let (k, anchor) = point_at(&l.edges, l.run_mm, 0.5);
+            let e = &l.edges[k];
+            let al0 = (e.b - e.a).normalize_or_zero();
+            let mut faces: Vec<(f64, &[DVec2])> = net
+                .pieces
+                .get(l.piece)
+                .map(|p| {
+                    p.faces
+                        .iter()
+                        .map(|f| (centroid(&f.polygon).distance(anchor), f.polygon.as_slice()))
+                        .collect()
+                })
+                .unwrap_or_default();
+            faces.sort_by(|x, y| x.0.total_cmp(&y.0));
+            'leader: for (_, poly) in faces.iter().take(LEADER_FACES) {
+                let c0 = centroid(poly);
+                let n = poly.len();
+                let longest = (0..n)
+                    .map(|i| poly[(i + 1) % n] - poly[i])
+                    .max_by(|x, y| x.length_squared().total_cmp(&y.length_squared()))
+                    .unwrap_or(DVec2::X)
+                    .normalize_or_zero();
+                for &size in sizes.iter().rev() {
+                    for al in [al0, longest] {
+                        for w in [0.0, 0.25, 0.5] {
+                            let c = c0.lerp(anchor, w);
+                            let up = al.perp();
+                            if fits(c, al, up, size, poly, &taken) {
+                                let bx = glyph_box(c, al, up, &l.text, size, 0.0);
+                                let start = nearest_on_box(&bx, anchor);
+                                choice = Some((c, al, up, size, Some([start, anchor])));
+                                out.leaders += 1;
+                                break 'leader;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let (centre, along, up, size, leader) = choice.unwrap_or_else(|| {
+            out.crowded += 1;
+            let (k, at) = point_at(&l.edges, l.run_mm, 0.5);
+            let e = &l.edges[k];
+            let (c, al, up) = on_edge(e.a, e.b, at, true, MIN_LABEL_MM);
+            (c, al, up, MIN_LABEL_MM, None)
         });
-        placed.push((l.piece, gb));
-        out.push(PlacedLabel {
-            label: l,
-            at,
+        taken.boxes.push((
+            l.piece,
+            glyph_box(centre, along, up, &l.text, size, 0.0),
+            size,
+        ));
+        out.labels.push(PlacedLabel {
+            piece: l.piece,
+            seam: l.seam,
+            side: l.side,
+            text: l.text,
+            centre,
+            along,
+            up,
             size_mm: size,
+            leader,
         });
     }
     out
 }
 
+/// The point of a box's outline nearest to `p` (on the box's edges).
+fn nearest_on_box(b: &[DVec2; 4], p: DVec2) -> DVec2 {
+    (0..4)
+        .map(|i| {
+            let (u, v) = (b[i], b[(i + 1) % 4]);
+            let d = v - u;
+            let t = ((p - u).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+            u + d * t
+        })
+        .min_by(|x, y| x.distance(p).total_cmp(&y.distance(p)))
+        .unwrap_or(p)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::net::{Cut, Net};
+    use crate::net::{Cut, NetFace, Piece};
 
-    #[test]
-    fn ambiguous_numbers_are_marked() {
-        assert_eq!(match_text(6), "6.");
-        assert_eq!(match_text(9), "9.");
-        assert_eq!(match_text(16), "16.");
-        assert_eq!(match_text(69), "69");
-        assert_eq!(match_text(8), "8");
-        assert_eq!(match_text(11), "11");
-        assert_eq!(match_text(7), "7");
-        assert_eq!(match_text(10), "10.");
-        assert_eq!(match_text(23), "23");
-    }
-
-    fn cut(
-        edge: usize,
-        piece: usize,
-        face: usize,
-        a: (f64, f64),
-        b: (f64, f64),
-        label: usize,
-    ) -> Cut {
+    fn cut(edge: usize, face: usize, a: DVec2, b: DVec2) -> Cut {
         Cut {
             edge,
-            piece,
+            piece: 0,
             face,
-            a: DVec2::new(a.0, a.1),
-            b: DVec2::new(b.0, b.1),
-            label,
+            a,
+            b,
+            label: 0,
         }
-    }
-
-    #[test]
-    fn a_curved_seam_gets_one_label_per_side() {
-        // Side 1 runs (0,0)->(1,0.05)->(2,0.2) on piece 0; side 2 runs back on piece 1; a
-        // third edge turns a right angle and is its own run.
-        let mut net = Net::empty(4);
-        net.cuts = vec![
-            cut(0, 0, 0, (0.0, 0.0), (1.0, 0.05), 4),
-            cut(1, 0, 0, (1.0, 0.05), (2.0, 0.2), 3),
-            cut(2, 0, 0, (2.0, 0.2), (2.0, 5.0), 5),
-            cut(1, 1, 2, (12.0, 10.2), (11.0, 10.05), 3),
-            cut(0, 1, 2, (11.0, 10.05), (10.0, 10.0), 4),
-            cut(2, 1, 3, (30.0, 0.0), (30.0, -4.8), 5),
-        ];
-        let l = seam_labels(&net);
-        assert_eq!(l.len(), 4, "{l:?}");
-        let texts: Vec<&str> = l.iter().map(|s| s.text.as_str()).collect();
-        assert_eq!(texts, ["3", "5", "3", "5"]);
-        assert!((l[0].run_mm - (1.0f64 + 0.0025).sqrt() - (1.0f64 + 0.0225).sqrt()).abs() < 1e-12);
     }
 
     #[test]
     fn labels_in_a_thin_face_do_not_collide() {
-        use crate::net::{NetFace, Piece};
-        // A thin triangle (apex up) with numbers on both long sides.
-        let tri = vec![
+        // Two thin triangles (apex up) side by side, glued along their long sides: numbers on
+        // both long sides of the left one.
+        let t0 = vec![
             DVec2::new(0.0, 0.0),
             DVec2::new(12.0, 0.0),
             DVec2::new(6.0, 40.0),
         ];
-        let mut net = Net::empty(1);
+        let t1 = vec![
+            DVec2::new(30.0, 0.0),
+            DVec2::new(42.0, 0.0),
+            DVec2::new(36.0, 40.0),
+        ];
+        let mut net = Net::empty(2);
         net.pieces.push(Piece {
             id: 0,
-            faces: vec![NetFace {
-                face: 0,
-                polygon: tri.clone(),
-            }],
+            faces: vec![
+                NetFace {
+                    face: 0,
+                    polygon: t0.clone(),
+                },
+                NetFace {
+                    face: 1,
+                    polygon: t1.clone(),
+                },
+            ],
             tabs: vec![],
         });
-        let mk = |a: DVec2, b: DVec2, text: &str| SeamLabel {
-            piece: 0,
-            face: 0,
-            a,
-            b,
-            run_mm: a.distance(b),
-            text: text.into(),
-        };
-        let labels = vec![mk(tri[1], tri[2], "12"), mk(tri[2], tri[0], "13")];
-        let p = place_labels(&net, labels, 3.0);
-        let boxes: Vec<[DVec2; 4]> = p
-            .iter()
-            .map(|q| glyph_box(q.label.a, q.label.b, q.at, &q.label.text, q.size_mm))
-            .collect();
-        assert!(!boxes_overlap(&boxes[0], &boxes[1]), "{p:?}");
-        for b in &boxes {
-            assert!(b.iter().all(|&c| point_in_ring(c, &tri)));
+        net.cuts = vec![
+            cut(0, 0, t0[1], t0[2]),
+            cut(1, 0, t0[2], t0[0]),
+            cut(1, 1, t1[1], t1[2]),
+            cut(0, 1, t1[2], t1[0]),
+        ];
+        net.number_seams();
+        let p = place_labels(&net, seam_labels(&net), 3.0, LabelMode::Faces, &[]);
+        assert_eq!(p.labels.len(), 4);
+        assert_eq!((p.crowded, p.leaders), (0, 0));
+        for (i, a) in p.labels.iter().enumerate() {
+            let poly = if a.centre.x < 20.0 { &t0 } else { &t1 };
+            assert!(quad_inside(&a.glyph_box(), poly), "{a:?}");
+            for b in &p.labels[i + 1..] {
+                let gap = CAP_HEIGHT_EM * a.size_mm.max(b.size_mm);
+                let grown = glyph_box(a.centre, a.along, a.up, &a.text, a.size_mm, gap);
+                assert!(!boxes_overlap(&grown, &b.glyph_box()), "{a:?} {b:?}");
+            }
         }
+        assert!(p.labels.iter().all(|q| q.size_mm >= MIN_LABEL_MM));
+        assert_eq!(LabelMode::parse("tabs"), Some(LabelMode::Tabs));
         assert!(
-            p.iter().all(|q| q.size_mm == 3.0),
-            "room enough for full size: {p:?}"
+            place_labels(&net, seam_labels(&net), 3.0, LabelMode::None, &[])
+                .labels
+                .is_empty()
         );
     }
 }

@@ -11,10 +11,11 @@
 //! its neighbours (a fold whose clear ends leave no room gets no dash; see
 //! [`super::dash_intervals`]).
 
-use super::labels::PlacedLabel;
-use super::{ComposeError, SLIT_TOL_MM};
-use crate::net::{FoldKind, Net};
+use super::labels::{FOLD_CLEAR_EM, PlacedLabel, quad_inside};
+use super::{CAP_HEIGHT_EM, ComposeError, SLIT_TOL_MM, TEXT_ADVANCE_EM};
+use crate::net::{FoldKind, Net, Piece};
 use crate::sheets::kerf::{self, Outline};
+use crate::unfold::geom2::centroid;
 use glam::DVec2;
 
 /// Uncut material kept between dashes of neighbouring folds and between a dash and a cut line
@@ -22,6 +23,59 @@ use glam::DVec2;
 pub const FOLD_WEB_MM: f64 = 1.0;
 /// Fold ends closer than this (mm) share a vertex.
 pub const SAME_VERTEX_MM: f64 = 1e-6;
+/// Smallest font size of a part label (mm).
+pub const MIN_PART_LABEL_MM: f64 = 1.5;
+
+/// Where the part label of a piece goes (net coordinates): centred in the piece's largest
+/// face, along that face's longest edge, as large as fits (up to the requested size).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PartLabel {
+    /// Centre of the glyph box.
+    pub centre: DVec2,
+    /// Unit baseline direction.
+    pub along: DVec2,
+    /// Font size (mm).
+    pub size_mm: f64,
+    /// Glyph box of the longest label text of the piece's copies (numbers keep clear of it).
+    pub glyph_box: [DVec2; 4],
+}
+
+/// The part label of a piece for texts up to `text`'s length (see [`PartLabel`]).
+pub(super) fn part_label(piece: &Piece, text: &str, max_mm: f64) -> Option<PartLabel> {
+    let face = piece.faces.iter().max_by(|a, b| {
+        kerf::signed_area2(&a.polygon)
+            .abs()
+            .total_cmp(&kerf::signed_area2(&b.polygon).abs())
+    })?;
+    let poly = &face.polygon;
+    let n = poly.len();
+    let along = (0..n)
+        .map(|i| poly[(i + 1) % n] - poly[i])
+        .max_by(|x, y| x.length_squared().total_cmp(&y.length_squared()))?
+        .normalize_or_zero();
+    let centre = centroid(poly);
+    let bx = |size: f64, grow: f64| {
+        let hw = 0.5 * text.chars().count() as f64 * TEXT_ADVANCE_EM * size + grow;
+        let hh = 0.5 * CAP_HEIGHT_EM * size + grow;
+        let up = along.perp();
+        [
+            centre - along * hw - up * hh,
+            centre + along * hw - up * hh,
+            centre + along * hw + up * hh,
+            centre - along * hw + up * hh,
+        ]
+    };
+    let mut size = max_mm.max(MIN_PART_LABEL_MM);
+    while size > MIN_PART_LABEL_MM && !quad_inside(&bx(size, FOLD_CLEAR_EM * size), poly) {
+        size = (size * 0.9).max(MIN_PART_LABEL_MM);
+    }
+    Some(PartLabel {
+        centre,
+        along,
+        size_mm: size,
+        glyph_box: bx(size, 0.0),
+    })
+}
 
 /// One fold line of a piece.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +88,40 @@ pub struct FoldLine {
     pub kind: FoldKind,
     /// Distance from each end (a, b) that dashes must keep clear for the webs (mm).
     pub web: [f64; 2],
+    /// True for the hinge of a glue tab (its own layer), false for a fold of the net.
+    pub hinge: bool,
+}
+
+/// Tolerance (mm) for a tab point to stand on its edge.
+const ON_EDGE_MM: f64 = 1e-6;
+
+/// The part of edge `a -> b` a tab polygon stands on (the whole edge if it finds none).
+fn tab_base(a: DVec2, b: DVec2, tab: &[DVec2]) -> (DVec2, DVec2) {
+    let len = a.distance(b);
+    if len == 0.0 {
+        return (a, b);
+    }
+    let d = (b - a) / len;
+    let on: Vec<f64> = tab
+        .iter()
+        .filter(|p| (**p - a).perp_dot(d).abs() <= ON_EDGE_MM)
+        .map(|p| (*p - a).dot(d).clamp(0.0, len))
+        .collect();
+    if on.len() < 2 {
+        return (a, b);
+    }
+    let lo = on.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = on.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let at = |t: f64| {
+        if t <= 0.0 {
+            a
+        } else if t >= len {
+            b
+        } else {
+            a + d * t
+        }
+    };
+    (at(lo), at(hi))
 }
 
 /// What every copy of one piece shares, in net coordinates.
@@ -48,8 +136,8 @@ pub(super) struct PieceGeom {
     pub tabs: Vec<Vec<DVec2>>,
     /// Placed edge-match labels.
     pub labels: Vec<PlacedLabel>,
-    /// The largest face (for the part label).
-    pub big_face: Vec<DVec2>,
+    /// The part label's place.
+    pub part_label: Option<PartLabel>,
     /// Gaps narrower than the kerf, closed by compensation (see [`kerf::ClosedGap`]); their
     /// slits are in `slits` too.
     pub closed_gaps: Vec<kerf::ClosedGap>,
@@ -117,6 +205,7 @@ pub(super) fn piece_geom(
     kerf_mm: f64,
     tile: &str,
     labels: &[PlacedLabel],
+    part_label: Option<PartLabel>,
 ) -> Result<PieceGeom, ComposeError> {
     let piece = &net.pieces[pid];
     let kerr = |source| ComposeError::Kerf {
@@ -141,10 +230,15 @@ pub(super) fn piece_geom(
             .iter()
             .find(|c| c.piece == pid && c.edge == edge && c.face == face)
     };
+    let net_folds = folds.len();
     for t in &piece.tabs {
-        // A tab folds behind its face: a mountain fold along its cut edge.
+        // A tab folds behind its face: a mountain fold along the part of its cut edge the tab
+        // stands on (a trimmed tab may stand on part of it only).
         match side(t.edge, t.face) {
-            Some(c) => folds.push((c.a, c.b, FoldKind::Mountain)),
+            Some(c) => {
+                let (a, b) = tab_base(c.a, c.b, &t.polygon);
+                folds.push((a, b, FoldKind::Mountain));
+            }
             None if t.polygon.len() >= 2 => {
                 folds.push((t.polygon[0], t.polygon[1], FoldKind::Mountain));
             }
@@ -170,33 +264,26 @@ pub(super) fn piece_geom(
         }
     }
     slits.extend(gap_slits);
-    let big_face = piece
-        .faces
-        .iter()
-        .max_by(|a, b| {
-            kerf::signed_area2(&a.polygon)
-                .abs()
-                .total_cmp(&kerf::signed_area2(&b.polygon).abs())
-        })
-        .map(|f| f.polygon.clone())
-        .unwrap_or_default();
     let webs = fold_webs(&folds, &raw);
     let folds = folds
         .into_iter()
         .zip(webs)
-        .map(|((a, b, kind), web)| FoldLine { a, b, kind, web })
+        .enumerate()
+        .map(|(k, ((a, b, kind), web))| FoldLine {
+            a,
+            b,
+            kind,
+            web,
+            hinge: k >= net_folds,
+        })
         .collect();
     Ok(PieceGeom {
         cut,
         folds,
         slits,
         tabs: piece.tabs.iter().map(|t| t.polygon.clone()).collect(),
-        labels: labels
-            .iter()
-            .filter(|l| l.label.piece == pid)
-            .cloned()
-            .collect(),
-        big_face,
+        labels: labels.iter().filter(|l| l.piece == pid).cloned().collect(),
+        part_label,
         closed_gaps: comp.closed_gaps,
         narrow_holes: comp.narrow_holes,
         filled: comp.filled,

@@ -209,6 +209,7 @@ pub(super) fn validate_profile(p: &ColourProfile, file: &str) -> Result<(), Mate
         Operation::Etch,
         Operation::FoldMountain,
         Operation::FoldValley,
+        Operation::TabHinge,
         Operation::InnerCut,
         Operation::OuterCut,
     ] {
