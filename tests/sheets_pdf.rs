@@ -10,7 +10,7 @@ use wovenfold::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem
 use wovenfold::sheets::kerf::piece_outline;
 use wovenfold::sheets::nest::{NestOptions, nest};
 use wovenfold::sheets::pdf::{
-    FOOTER_MM, PRINT_NOTE, PT_PER_MM, PdfOptions, write_pdf, write_pdf_with,
+    FOOTER_MM, PAGE_MARGIN_MM, PRINT_NOTE, PT_PER_MM, PdfOptions, write_pdf, write_pdf_with,
 };
 use wovenfold::unfold::{UnfoldOptions, unfold};
 use wovenfold::{Tile, TileParams};
@@ -251,6 +251,7 @@ fn legend_can_be_left_out() {
         colours: &colours,
         stroke_mm: 0.2,
         legend: false,
+        footer: true,
     };
     let bytes = write_pdf_with(&three_sizes()[..1], &opts);
     let d = Document::load_mem(&bytes).expect("parse");
@@ -335,7 +336,7 @@ fn example_sheet() -> Drawing {
         .collect();
     let opts = NestOptions {
         sheet_w_mm: w,
-        sheet_h_mm: h - (FOOTER_MM - margin),
+        sheet_h_mm: h - FOOTER_MM,
         margin_mm: margin,
         spacing_mm: 2.0,
         free_rotation: true,
@@ -427,7 +428,7 @@ fn example_sheet_holds_two_nets() {
         assert!(
             p.points
                 .iter()
-                .all(|q| q.y <= d.height_mm - FOOTER_MM + 1e-9),
+                .all(|q| q.y <= d.height_mm - PAGE_MARGIN_MM - FOOTER_MM + 1e-9),
             "content stays above the footer"
         );
     }

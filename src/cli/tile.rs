@@ -69,7 +69,7 @@ pub fn encode_mesh(
     match extension(path).as_str() {
         "obj" => {
             let refs: Vec<(&str, &Mesh)> = objects.iter().map(|(n, m)| (*n, m)).collect();
-            Ok(obj::write_obj(&refs, header).into_bytes())
+            Ok(obj::write_obj_convex(&refs, header).into_bytes())
         }
         "stl" => {
             let refs: Vec<&Mesh> = objects.iter().map(|(_, m)| m).collect();

@@ -186,6 +186,45 @@ pub fn write_obj(objects: &[(&str, &Mesh)], header: &str) -> String {
     s
 }
 
+/// The mesh with every face that is not convex split into convex pieces
+/// ([`super::stl::convex_pieces`], in the face's plane, same orientation; a piece keeps its
+/// face's kind). Vertices are unchanged; convex faces keep their loop, split faces are
+/// replaced in place by their pieces, so the area and the closed surface stay the same.
+pub fn convex_faces(mesh: &Mesh) -> Mesh {
+    let mut out = Mesh {
+        positions: mesh.positions.clone(),
+        faces: Vec::with_capacity(mesh.faces.len()),
+        kinds: Vec::with_capacity(mesh.faces.len()),
+    };
+    for (f, face) in mesh.faces.iter().enumerate() {
+        let kind = mesh.kinds.get(f).copied().unwrap_or(super::FaceKind::Other);
+        if face.iter().any(|&v| v >= mesh.positions.len()) {
+            out.faces.push(face.clone());
+            out.kinds.push(kind);
+            continue;
+        }
+        let pts: Vec<_> = face.iter().map(|&v| mesh.positions[v]).collect();
+        for piece in super::stl::convex_pieces(&pts) {
+            out.faces.push(piece.iter().map(|&c| face[c]).collect());
+            out.kinds.push(kind);
+        }
+    }
+    out
+}
+
+/// [`write_obj`] of the meshes with convex faces only ([`convex_faces`]): importers that
+/// fan-triangulate polygons (most do) read the right surface. Used for the tile meshes; the
+/// net's `net.obj` keeps the unfolded faces whole, since the net's face indices refer to it.
+pub fn write_obj_convex(objects: &[(&str, &Mesh)], header: &str) -> String {
+    let convex: Vec<Mesh> = objects.iter().map(|(_, m)| convex_faces(m)).collect();
+    let refs: Vec<(&str, &Mesh)> = objects
+        .iter()
+        .zip(&convex)
+        .map(|((n, _), m)| (*n, m))
+        .collect();
+    write_obj(&refs, header)
+}
+
 /// An object name usable after `o `: one word, never empty.
 fn object_name(name: &str) -> String {
     let cleaned: String = name
@@ -471,6 +510,54 @@ mod tests {
             ],
             vec![vec![6, 0, 2, 5, 4], vec![1, 2, 0]],
         )
+    }
+
+    /// Area of every face as an importer that fan-triangulates from each face's first corner
+    /// reads it.
+    fn fan_area(m: &Mesh) -> f64 {
+        m.faces
+            .iter()
+            .map(|f| {
+                (1..f.len() - 1)
+                    .map(|i| {
+                        let (a, b, c) = (m.positions[f[0]], m.positions[f[i]], m.positions[f[i + 1]]);
+                        0.5 * (b - a).cross(c - a).length()
+                    })
+                    .sum::<f64>()
+            })
+            .sum()
+    }
+
+    #[test]
+    fn tile_meshes_are_written_with_convex_faces() {
+        use crate::mesh::metrics::polygon_area;
+        use crate::{Part, Scheme, Smoothing, Tile, TileParams};
+        let smooth = TileParams::new(0.8, 0.5, Smoothing::new(Scheme::Limit, 2).unwrap(), 50.0);
+        for params in [TileParams::default(), smooth.unwrap()] {
+            let tile = Tile::new(&params).unwrap();
+            for (name, mesh) in tile.part_mm(Part::Cell) {
+                let area: f64 = (0..mesh.faces.len())
+                    .map(|f| polygon_area(&mesh.face_points(f)))
+                    .sum();
+                let text = write_obj_convex(&[(name, &mesh)], "t");
+                let back = read_obj_str(&text).unwrap();
+                assert_eq!(back.positions.len(), mesh.positions.len());
+                for f in 0..back.faces.len() {
+                    assert!(
+                        crate::mesh::stl::is_convex_face(&back.face_points(f)),
+                        "{name}: face {f} {:?} is not convex",
+                        back.faces[f]
+                    );
+                }
+                let fan = fan_area(&back);
+                assert!((fan - area).abs() < 1e-6 * area, "{name}: {fan} vs {area}");
+                // The n-gon file is what importers misread (the defect this guards against).
+                let ngon = read_obj_str(&write_obj(&[(name, &mesh)], "t")).unwrap();
+                assert!(fan_area(&ngon) > area * 1.01, "{name}: n-gons read right?");
+                let closed = back.check(&crate::mesh::CheckOptions::default());
+                assert!(closed.is_clean(), "{name}: {}", closed.summary());
+            }
+        }
     }
 
     fn shared(name: &str) -> std::path::PathBuf {

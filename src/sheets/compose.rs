@@ -22,6 +22,7 @@
 
 mod dashes;
 mod draw;
+mod fit;
 mod footer;
 mod labels;
 mod piece;
@@ -289,6 +290,22 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
     } else {
         input.material.kerf_mm
     };
+    // Pieces that fit the sheet in no rotation are split along folds first (see [`fit`]);
+    // the band is measured with the printed legend, so laser and print split alike.
+    let usable_w = input.sheet.width_mm - 2.0 * input.sheet.margin_mm;
+    let band = [false, true]
+        .map(|print| {
+            let kerf = if print { 0.0 } else { input.material.kerf_mm };
+            let lines = sheet_lines(input, kerf, 98, 99, print);
+            footer::block(&bar_label(kerf), &lines, Some(print_styles()), usable_w).h
+        })
+        .into_iter()
+        .fold(0.0, f64::max);
+    let (fitted, split_notes) = fit::fit_nets(input, band + FOOTER_GAP_MM);
+    let input = &ComposeInput {
+        nets: fitted,
+        ..input.clone()
+    };
     // Geometry per (net, piece), shared by the copies.
     let mut ids: Vec<String> = Vec::new();
     let mut geoms: Vec<Vec<PieceGeom>> = Vec::new();
@@ -369,7 +386,7 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
     if jobs.is_empty() {
         return Err(ComposeError::Nothing);
     }
-    let mut notes = Vec::new();
+    let mut notes = split_notes;
     for ((tile, _, copies), g) in input.nets.iter().zip(&geoms) {
         for (p, geom) in g.iter().enumerate().filter(|_| *copies > 0) {
             notes.extend(small_feature_notes(tile, p, geom, kerf_mm));
@@ -448,6 +465,58 @@ fn small_feature_notes(tile: &str, p: usize, geom: &PieceGeom, kerf_mm: f64) -> 
     notes
 }
 
+/// The (valley, mountain) line styles of printed folds, as drawn and in the legend.
+fn print_styles() -> (LineStyle, LineStyle) {
+    let (dash_mm, gap_mm) = (PRINT_DASH_MM, PRINT_GAP_MM);
+    (
+        LineStyle::Dashed { dash_mm, gap_mm },
+        LineStyle::DashDot { dash_mm, gap_mm },
+    )
+}
+
+/// The reference bar's label.
+fn bar_label(kerf_mm: f64) -> String {
+    format!("{} mm, kerf {} mm", fmt_mm(BAR_LENGTH_MM), fmt_mm(kerf_mm))
+}
+
+/// The footer's text lines of sheet `sheet` (0-based) of `sheets`.
+fn sheet_lines(
+    input: &ComposeInput,
+    kerf_mm: f64,
+    sheet: usize,
+    sheets: usize,
+    print: bool,
+) -> Vec<String> {
+    let (s, mat, prof) = (&input.sheet, &input.material, &input.profile);
+    let mut l = vec![format!("{} - sheet {} of {sheets}", input.title, sheet + 1)];
+    if print {
+        l[0].push_str(" - print at 100 % / actual size");
+        l.push(format!(
+            "material {}: valley folds dashed, mountain folds dash-dot",
+            mat.name
+        ));
+    } else {
+        l.push(format!(
+            "material {}: kerf {} mm, folds {} {}/{} mm, bridge {} mm",
+            mat.name,
+            fmt_mm(kerf_mm),
+            mat.fold.name(),
+            fmt_mm(mat.dash_mm),
+            fmt_mm(mat.gap_mm),
+            fmt_mm(mat.bridge_mm)
+        ));
+    }
+    l.push(format!(
+        "sheet {} {} x {} mm, colour profile {}",
+        s.name,
+        fmt_mm(s.width_mm),
+        fmt_mm(s.height_mm),
+        prof.name
+    ));
+    l.extend(input.params_text.iter().cloned());
+    l
+}
+
 /// Nesting, footer placement and drawing.
 fn layout(
     input: &ComposeInput,
@@ -456,7 +525,7 @@ fn layout(
     mut notes: Vec<String>,
 ) -> Result<Composition, ComposeError> {
     let s = &input.sheet;
-    let (m, mat, prof) = (s.margin_mm, &input.material, &input.profile);
+    let (m, prof) = (s.margin_mm, &input.profile);
     let parts: Vec<Part> = jobs
         .iter()
         .map(|j| Part {
@@ -465,46 +534,10 @@ fn layout(
         })
         .collect();
     let usable = DVec2::new(s.width_mm - 2.0 * m, s.height_mm - 2.0 * m);
-    let legend = prof.print.then_some((
-        LineStyle::Dashed {
-            dash_mm: PRINT_DASH_MM,
-            gap_mm: PRINT_GAP_MM,
-        },
-        LineStyle::DashDot {
-            dash_mm: PRINT_DASH_MM,
-            gap_mm: PRINT_GAP_MM,
-        },
-    ));
-    let bar_label = format!("{} mm, kerf {} mm", fmt_mm(BAR_LENGTH_MM), fmt_mm(kerf_mm));
-    let lines_for = |sheet: usize, sheets: usize| -> Vec<String> {
-        let mut l = vec![format!("{} - sheet {} of {sheets}", input.title, sheet + 1)];
-        if prof.print {
-            l[0].push_str(" - print at 100 % / actual size");
-            l.push(format!(
-                "material {}: valley folds dashed, mountain folds dash-dot",
-                mat.name
-            ));
-        } else {
-            l.push(format!(
-                "material {}: kerf {} mm, folds {} {}/{} mm, bridge {} mm",
-                mat.name,
-                fmt_mm(kerf_mm),
-                mat.fold.name(),
-                fmt_mm(mat.dash_mm),
-                fmt_mm(mat.gap_mm),
-                fmt_mm(mat.bridge_mm)
-            ));
-        }
-        l.push(format!(
-            "sheet {} {} x {} mm, colour profile {}",
-            s.name,
-            fmt_mm(s.width_mm),
-            fmt_mm(s.height_mm),
-            prof.name
-        ));
-        l.extend(input.params_text.iter().cloned());
-        l
-    };
+    let legend = prof.print.then(print_styles);
+    let bar_label = bar_label(kerf_mm);
+    let lines_for =
+        |sheet: usize, sheets: usize| sheet_lines(input, kerf_mm, sheet, sheets, prof.print);
     // The block's size does not depend on the sheet number's digits much; measure with a
     // two-digit count.
     let probe = footer::block(&bar_label, &lines_for(98, 99), legend, usable.x);
@@ -587,6 +620,7 @@ fn layout(
             area_mm2: a,
         });
     }
+    let mut furniture_pages = Vec::new();
     for (k, d) in drawings.iter_mut().enumerate() {
         let b = footer::block(&bar_label, &lines_for(k, sheets), legend, usable.x);
         let spot = if in_band {
@@ -608,11 +642,34 @@ fn layout(
                 d.paths.extend(p);
                 d.texts.extend(t);
             }
+            None if prof.print => furniture_pages.push((k, b)),
             None => notes.push(format!(
                 "sheet {}: no free room for the reference bar and parameters",
                 k + 1
             )),
         }
+    }
+    // A printed sheet without room for its block gets a page of its own for it, right after.
+    for (k, b) in furniture_pages.into_iter().rev() {
+        let mut page = drawings[k].clone();
+        page.title = format!("{} (legend of sheet {})", input.title, k + 1);
+        page.paths.clear();
+        page.texts.clear();
+        let turned = b.w > usable.x;
+        let origin = if turned {
+            DVec2::new(m, m + b.w)
+        } else {
+            DVec2::new(m, m)
+        };
+        let (p, t) = footer::place(&b, origin, turned);
+        page.paths.extend(p);
+        page.texts.extend(t);
+        drawings.insert(k + 1, page);
+        notes.push(format!(
+            "sheet {}: no free room for the legend and reference bar: they are on a page of \
+             their own after it",
+            k + 1
+        ));
     }
     if undashed > 0 {
         notes.push(format!(

@@ -2,11 +2,15 @@
 //! PDF, in memory. The `sheets` command and the `build` job both call [`make_sheets`].
 
 use super::compose::{ComposeError, ComposeInput, ComposeOptions, ComposeReport, compose};
-use super::drawing::{Anchor, Drawing, Operation, TextItem};
+use super::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use super::material::{Catalogue, MaterialError};
 use super::{pdf, svg};
 use crate::net::Net;
+use glam::DVec2;
 use std::path::PathBuf;
+
+/// The colour profile the PDF is drawn with when the job's profile is a laser profile.
+pub const PRINT_PROFILE: &str = "print";
 
 /// What to make.
 #[derive(Debug, Clone)]
@@ -97,24 +101,40 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
     let mut backs = Vec::new();
     for (i, d) in comp.drawings.iter().enumerate() {
         if split {
-            let (front, back) = valleys_to_back(d, i + 1);
+            let (front, back) = valleys_to_back(d, i + 1, sheet.margin_mm);
             svgs.push(svg::write_svg(&front, &profile));
             backs.push(svg::write_svg(&back, &profile));
         } else {
             svgs.push(svg::write_svg(d, &profile));
         }
     }
-    let pdf = req.pdf.then(|| {
-        let colours = |op: Operation| hex_rgb(profile.colour(op));
-        pdf::write_pdf_with(
-            &comp.drawings,
+    let pdf = if req.pdf {
+        // The PDF is for printing whatever the laser profile: laser jobs are composed again
+        // with the print profile (black lines, dashed and dash-dot folds, shaded tabs, the
+        // legend, no kerf), printed jobs as they are.
+        let (print, pcomp) = if profile.print {
+            (profile.clone(), comp.clone())
+        } else {
+            let print = cat.profile(PRINT_PROFILE)?.clone();
+            let pcomp = compose(&ComposeInput {
+                profile: print.clone(),
+                ..input.clone()
+            })?;
+            (print, pcomp)
+        };
+        let colours = |op: Operation| hex_rgb(print.colour(op));
+        Some(pdf::write_pdf_with(
+            &pcomp.drawings,
             &pdf::PdfOptions {
                 colours: &colours,
-                stroke_mm: profile.stroke_mm,
-                legend: !profile.print,
+                stroke_mm: print.stroke_mm,
+                legend: false,
+                footer: false,
             },
-        )
-    });
+        ))
+    } else {
+        None
+    };
     Ok(SheetFiles {
         svgs,
         backs,
@@ -124,12 +144,109 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
     })
 }
 
+/// Diameter of the registration holes cut by the back sheet (mm).
+pub const REGISTRATION_HOLE_MM: f64 = 2.0;
+/// Diameter of the registration rings drawn on the front sheet (mm).
+pub const REGISTRATION_RING_MM: f64 = 3.0;
+/// Font size of the back-sheet instructions (mm).
+const STEP_TEXT_MM: f64 = 2.5;
+/// Line pitch of the instructions (mm).
+const STEP_LINE_MM: f64 = 3.4;
+
+/// Centres of the three registration marks in front-sheet coordinates: top left, top right and
+/// bottom left, in the middle of the margin. Three corners, not four, so that a sheet turned
+/// over the wrong way (top to bottom) shows it: the holes then miss the rings. Empty when the
+/// margin is narrower than a hole and a clear rim.
+pub fn registration_marks(width_mm: f64, height_mm: f64, margin_mm: f64) -> Vec<DVec2> {
+    if margin_mm < REGISTRATION_RING_MM + 1.0 {
+        return Vec::new();
+    }
+    let c = 0.5 * margin_mm;
+    vec![
+        DVec2::new(c, c),
+        DVec2::new(width_mm - c, c),
+        DVec2::new(c, height_mm - c),
+    ]
+}
+
+/// A circle as a closed polygon (48 sides, vertices on the circle).
+fn circle(op: Operation, centre: DVec2, d: f64) -> PathItem {
+    let pts = (0..48)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 48.0;
+            centre + 0.5 * d * DVec2::new(a.cos(), a.sin())
+        })
+        .collect();
+    PathItem::sheet(op, pts, true, false, LineStyle::Solid)
+}
+
+/// Instruction lines placed in a free spot of the usable area of `d` (upright), else at the
+/// top margin.
+fn place_steps(d: &mut Drawing, lines: &[String], margin_mm: f64) {
+    let w = lines
+        .iter()
+        .map(|l| pdf::text_width_mm(l, STEP_TEXT_MM))
+        .fold(0.0, f64::max);
+    let h = lines.len() as f64 * STEP_LINE_MM + 1.0;
+    let lo = DVec2::splat(margin_mm);
+    let hi = DVec2::new(d.width_mm - margin_mm, d.height_mm - margin_mm);
+    let corner = pdf::free_spot(d, DVec2::new(w + 2.0, h + 2.0), (lo, hi))
+        .map(|p| p + DVec2::splat(1.0))
+        .unwrap_or(lo);
+    for (k, l) in lines.iter().enumerate() {
+        let pos = corner + DVec2::new(0.0, (k as f64 + 0.8) * STEP_LINE_MM);
+        d.texts
+            .push(TextItem::note(pos, STEP_TEXT_MM, Anchor::Start, l));
+    }
+}
+
 /// Splits a sheet into its front (without valley folds) and its back: the valley folds
 /// mirrored left to right (x -> width - x), so that after the sheet is turned over about its
-/// vertical centre line they fall on the folds, plus a note on the annotation layer.
-pub fn valleys_to_back(d: &Drawing, number: usize) -> (Drawing, Drawing) {
+/// vertical centre line they fall on the folds.
+///
+/// Order that works: the BACK is run first on the uncut sheet (it cuts three small
+/// registration holes in the margin, see [`registration_marks`], and scores the valleys);
+/// the sheet is then turned over left to right and put back against the same corner, and the
+/// FRONT is run: its rings (annotation, never cut) sit where the holes must be, so the
+/// operator checks the placement with the laser's pointer before etching, scoring and cutting
+/// (outer cuts last, so no part comes loose before the end). Both sheets say so in a note.
+pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, Drawing) {
+    let marks = registration_marks(d.width_mm, d.height_mm, margin_mm);
+    let mirror = |p: DVec2| DVec2::new(d.width_mm - p.x, p.y);
     let mut front = d.clone();
     front.paths.retain(|p| p.op != Operation::FoldValley);
+    for &m in &marks {
+        front
+            .paths
+            .push(circle(Operation::Annotation, m, REGISTRATION_RING_MM));
+        let r = 0.5 * REGISTRATION_RING_MM + 1.0;
+        for (a, b) in [(DVec2::new(-r, 0.0), DVec2::new(r, 0.0)), (DVec2::new(0.0, -r), DVec2::new(0.0, r))] {
+            front.paths.push(PathItem::sheet(
+                Operation::Annotation,
+                vec![m + a, m + b],
+                false,
+                false,
+                LineStyle::Solid,
+            ));
+        }
+    }
+    let back_name = format!("sheet-{number:02}-back.svg");
+    let mut front_steps = vec![format!(
+        "STEP 2 of 2, FRONT of sheet {number}: run {back_name} first, then turn the sheet over \
+         left to right."
+    )];
+    if !marks.is_empty() {
+        front_steps.push(
+            "Check with the pointer that the 3 holes sit in the 3 rings, then etch, score and \
+             cut (outer cuts last)."
+                .into(),
+        );
+    } else {
+        front_steps.push(
+            "Put it against the same corner, then etch, score and cut (outer cuts last).".into(),
+        );
+    }
+    place_steps(&mut front, &front_steps, margin_mm);
     let mut back = d.clone();
     back.title = format!("{} (back of sheet {number})", d.title);
     back.texts.clear();
@@ -140,20 +257,26 @@ pub fn valleys_to_back(d: &Drawing, number: usize) -> (Drawing, Drawing) {
         .map(|p| {
             let mut q = p.clone();
             for pt in &mut q.points {
-                pt.x = d.width_mm - pt.x;
+                *pt = mirror(*pt);
             }
             q
         })
         .collect();
-    back.texts.push(TextItem::note(
-        glam::DVec2::new(10.0, d.height_mm - 6.0),
-        3.5,
-        Anchor::Start,
-        &format!(
-            "BACK of sheet {number}: valley scores. Turn the cut sheet over left to right, \
-             same corner at the origin."
-        ),
-    ));
+    for &m in &marks {
+        back.paths
+            .push(circle(Operation::InnerCut, mirror(m), REGISTRATION_HOLE_MM));
+    }
+    let front_name = format!("sheet-{number:02}.svg");
+    let back_steps = vec![
+        format!("STEP 1 of 2, BACK of sheet {number}: run this file FIRST on the uncut sheet, its corner at the origin."),
+        if marks.is_empty() {
+            "It scores the valley folds (from the back).".to_string()
+        } else {
+            "It cuts 3 registration holes in the margin and scores the valley folds.".to_string()
+        },
+        format!("Then turn the sheet over left to right (top stays top), same corner, and run {front_name}."),
+    ];
+    place_steps(&mut back, &back_steps, margin_mm);
     (front, back)
 }
 
@@ -204,12 +327,37 @@ mod tests {
             ],
             texts: Vec::new(),
         };
-        let (front, back) = valleys_to_back(&d, 1);
+        let (front, back) = valleys_to_back(&d, 1, 10.0);
         assert!(front.paths.iter().all(|p| p.op != Operation::FoldValley));
-        assert_eq!(front.paths.len(), 1);
-        assert_eq!(back.paths.len(), 1);
+        let cuts = |d: &Drawing, op| d.paths.iter().filter(|p| p.op == op).count();
+        assert_eq!(cuts(&front, Operation::OuterCut), 1);
+        assert_eq!(cuts(&back, Operation::FoldValley), 1);
         assert_eq!(back.paths[0].points[0].x, 90.0);
         assert_eq!(back.paths[0].points[1].x, 88.0);
+        // Three holes on the back land on the three rings of the front after the turn.
+        let centre = |p: &PathItem| {
+            p.points.iter().copied().sum::<glam::DVec2>() / p.points.len() as f64
+        };
+        let holes: Vec<_> = back
+            .paths
+            .iter()
+            .filter(|p| p.op == Operation::InnerCut)
+            .map(centre)
+            .collect();
+        let rings: Vec<_> = front
+            .paths
+            .iter()
+            .filter(|p| p.op == Operation::Annotation && p.closed)
+            .map(centre)
+            .collect();
+        assert_eq!((holes.len(), rings.len()), (3, 3));
+        for (h, r) in holes.iter().zip(&rings) {
+            assert!((100.0 - h.x - r.x).abs() < 1e-9 && (h.y - r.y).abs() < 1e-9);
+        }
+        // The order: back first, then turn, then the front (outer cuts last).
+        let text = |d: &Drawing| d.texts.iter().map(|t| t.text.clone()).collect::<Vec<_>>().join(" ");
+        assert!(text(&back).contains("STEP 1 of 2") && text(&back).contains("FIRST"));
+        assert!(text(&front).contains("STEP 2 of 2") && text(&front).contains("first"));
     }
 
     #[test]

@@ -50,6 +50,11 @@ const MIN_CELL_MM: f64 = 0.25;
 const MAX_CELLS: f64 = 8.0 * 1024.0 * 1024.0;
 /// Best raster candidates per part that are slid exactly before the final choice.
 const SLIDE_CANDIDATES: usize = 3;
+/// Jobs of at most this many parts that need more sheets than their area get a second pass
+/// with [`FINE_ANGLES`] rotations.
+pub const FINE_MAX_PARTS: usize = 8;
+/// Even rotation steps of the fine pass (1 degree).
+pub const FINE_ANGLES: usize = 360;
 
 /// A part to nest.
 #[derive(Debug, Clone, PartialEq)]
@@ -236,7 +241,28 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
             .find(|&j| parts[j].outline == parts[i].outline)
             .unwrap_or(i);
     }
-    let frame = frame_for(&prepared, opts);
+    let mut best = run(parts, &prepared, opts)?;
+    // Small jobs that use more sheets than their area needs: try again with fine rotation
+    // steps (a few degrees decide whether two long nets interlock on one sheet), keep the
+    // better result.
+    let usable = (opts.sheet_w_mm - 2.0 * opts.margin_mm) * (opts.sheet_h_mm - 2.0 * opts.margin_mm);
+    let area: f64 = prepared.iter().map(|p| p.area).sum();
+    let bound = (area / usable - 1e-9).ceil().max(1.0) as usize;
+    if opts.free_rotation && parts.len() <= FINE_MAX_PARTS && best.sheets > bound {
+        for p in &mut prepared {
+            p.angles = shape::rotations(&p.outline, true, FINE_ANGLES);
+        }
+        let fine = run(parts, &prepared, opts)?;
+        if better(&fine, &best) {
+            best = fine;
+        }
+    }
+    Ok(best)
+}
+
+/// One nesting of prepared parts: every strategy, the best result.
+fn run(parts: &[Part], prepared: &[Prepared], opts: &NestOptions) -> Result<Nesting, NestError> {
+    let frame = frame_for(prepared, opts);
     // Oriented copies per class (an empty list for parts that are not the first of a class).
     let orients: Vec<Vec<Oriented>> = prepared
         .iter()
@@ -269,7 +295,7 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
     let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
     let mut best: Option<Nesting> = None;
     for g in Strategy::ALL {
-        let placed = fill(&prepared, &orients, &frame, &order, g);
+        let placed = fill(prepared, &orients, &frame, &order, g);
         let sheets = placed.iter().map(|p| p.sheet + 1).max().unwrap_or(0);
         let utilisation = utilisation(&placed, &areas, sheets, opts);
         let cand = Nesting {
@@ -286,6 +312,27 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
         sheets: 0,
         utilisation: Vec::new(),
     }))
+}
+
+/// True when `outline` (as [`Part::outline`]) fits an empty sheet of `opts` in one of the
+/// rotations [`nest`] tries: the same test [`nest`] uses before it reports
+/// [`NestError::PartTooLarge`]. An unusable outline or invalid options give false.
+pub fn fits_sheet(outline: &[DVec2], opts: &NestOptions) -> bool {
+    if validate(opts).is_err() {
+        return false;
+    }
+    let part = Part {
+        id: String::new(),
+        outline: outline.to_vec(),
+    };
+    let Ok(p) = shape::prepare(&part, opts.spacing_mm, opts.free_rotation) else {
+        return false;
+    };
+    let (uw, uh) = (
+        opts.sheet_w_mm - 2.0 * opts.margin_mm,
+        opts.sheet_h_mm - 2.0 * opts.margin_mm,
+    );
+    p.angles.iter().any(|&a| shape::fits(&p, a, uw, uh))
 }
 
 /// Fewer sheets, then fuller early sheets (lexicographic utilisation).

@@ -1,5 +1,6 @@
-//! The PDF writer: one true-scale page per [`Drawing`], vector lines and built-in Helvetica
-//! text (printpdf, no fonts embedded), for printing nets on paper or card.
+//! The PDF writer: one true-scale page per [`Drawing`], vector lines and the standard
+//! Helvetica text (printpdf; a base-14 font, not embedded), for printing nets on paper or
+//! card.
 //!
 //! - Every page's MediaBox is the sheet size in points (1 pt = 25.4/72 mm), so A4 is
 //!   595.276 x 841.890 pt. Drawing coordinates (mm, y down) are flipped to PDF's y up.
@@ -8,11 +9,17 @@
 //!   dash pattern `[dash gap]`, [`LineStyle::DashDot`] `[dash gap dot gap]` with a
 //!   [`DOT_MM`] dot, all in points.
 //! - Texts use Helvetica; characters outside printable ASCII print as '?'.
-//! - Every page gets a footer line in its bottom [`FOOTER_MM`] (the usual 10 mm margin): the
-//!   note [`PRINT_NOTE`], the legend (cut, mountain, valley, tab) and "page i / n"; and a
-//!   labelled 10 x 10 mm scale box in a free spot of the page (searched on an ink map, bottom
-//!   left first; just above the footer when the page is full). Page content must leave the
-//!   bottom [`FOOTER_MM`] free.
+//! - With [`PdfOptions::footer`], every page gets a footer line in the [`FOOTER_MM`] band above
+//!   its bottom [`PAGE_MARGIN_MM`] margin: the note [`PRINT_NOTE`], the legend (cut,
+//!   mountain, valley, tab) and "page i / n"; and a labelled 10 x 10 mm scale box in a free
+//!   spot of the page inside the margins (searched on an ink map, bottom left first; just
+//!   above the footer when the page is full). Page content must then leave the bottom
+//!   `PAGE_MARGIN_MM + FOOTER_MM` free. Kit sheets carry their own bar, legend and notes and
+//!   turn it off.
+//! - Only what is true is claimed: no PDF/X version (printpdf writes an empty
+//!   `/GTS_PDFXVersion`, removed here), no empty document information strings. Texts use the
+//!   standard base-14 font Helvetica, declared as such (`/Type1`, `/BaseFont /Helvetica`,
+//!   WinAnsi encoding, no descriptor): every PDF reader has it, so it is not embedded.
 //! - The catalog carries `/ViewerPreferences << /PrintScaling /None >>` (PDF 1.6 key, so the
 //!   file is written as PDF 1.7). printpdf has no API for it: the document is built with
 //!   printpdf, converted to its lopdf document, and the key added there before saving.
@@ -24,6 +31,7 @@ mod footer;
 mod spot;
 
 pub use footer::{PRINT_NOTE, SCALE_BOX_MM, ascii, text_width_mm};
+pub use spot::free_spot;
 
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use lopdf044::{Dictionary, Object, StringFormat};
@@ -33,7 +41,9 @@ use printpdf::{
     WindingOrder,
 };
 
-/// Height of the footer band at the bottom of every page (mm).
+/// Page margin kept free of the page furniture on every side (mm).
+pub const PAGE_MARGIN_MM: f64 = 10.0;
+/// Height of the footer band just above the bottom page margin (mm).
 pub const FOOTER_MM: f64 = 10.0;
 /// Length of the dot of a dash-dot line (mm).
 pub const DOT_MM: f64 = 0.4;
@@ -204,6 +214,9 @@ pub struct PdfOptions<'a> {
     pub stroke_mm: f64,
     /// Draw the legend in the footer line (turn off when the pages carry their own legend).
     pub legend: bool,
+    /// Draw the page furniture (footer line and scale box); turn off when the pages carry
+    /// their own (the sheets of a kit hold the bar, legend and notes inside their margins).
+    pub footer: bool,
 }
 
 /// Writes `pages` as a PDF (see the module docs) with the legend: `colours` gives each layer's
@@ -219,6 +232,7 @@ pub fn write_pdf(
             colours,
             stroke_mm,
             legend: true,
+            footer: true,
         },
     )
 }
@@ -262,7 +276,11 @@ pub fn write_pdf_with(pages: &[Drawing], opts: &PdfOptions) -> Vec<u8> {
             height_mm: h,
             ..d.clone()
         };
-        let (fpaths, ftexts) = footer::furniture(&sized, i + 1, n, &all_paths, opts.legend);
+        let (fpaths, ftexts) = if opts.footer {
+            footer::furniture(&sized, i + 1, n, &all_paths, opts.legend)
+        } else {
+            (Vec::new(), Vec::new())
+        };
         for p in &fpaths {
             // The scale box is black whatever the annotation colour.
             if p.op == Operation::Annotation {
@@ -307,6 +325,21 @@ fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
     if let Ok(cat) = lo.catalog_mut() {
         cat.set("ViewerPreferences", Object::Dictionary(vp));
     }
+    // printpdf writes an empty /GTS_PDFXVersion (a PDF/X claim this file does not meet) and
+    // empty strings for unset fields: keep only what is true and set.
+    if let Ok(info_id) = lo.trailer.get(b"Info").and_then(Object::as_reference)
+        && let Ok(Object::Dictionary(info)) = lo.get_object_mut(info_id)
+    {
+        info.remove(b"GTS_PDFXVersion");
+        let empty: Vec<Vec<u8>> = info
+            .iter()
+            .filter(|(_, v)| matches!(v, Object::String(s, _) if s.is_empty() || is_empty_utf16(s)))
+            .map(|(k, _)| k.clone())
+            .collect();
+        for k in empty {
+            info.remove(&k);
+        }
+    }
     let id = Object::String(document_id(pages).to_vec(), StringFormat::Hexadecimal);
     lo.trailer.set("ID", Object::Array(vec![id.clone(), id]));
     if opts.optimize {
@@ -316,6 +349,11 @@ fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
     // Writing into a Vec cannot fail; an error would leave a truncated buffer, never a panic.
     let _ = lo.save_to(&mut out);
     out
+}
+
+/// True for a UTF-16BE string holding only its byte order mark.
+fn is_empty_utf16(s: &[u8]) -> bool {
+    s == [0xFE, 0xFF]
 }
 
 /// 16 bytes identifying the input: two 64-bit FNV-1a hashes of its JSON form.

@@ -13,6 +13,7 @@ pub mod dual;
 pub mod geom2;
 pub mod greedy;
 pub mod overlap;
+pub mod split;
 pub mod tabs;
 pub mod tile_net;
 

@@ -98,7 +98,7 @@ pub fn prepare(part: &Part, spacing_mm: f64, free_rotation: bool) -> Result<Prep
     };
     let pts3: Vec<DVec3> = envelope.iter().map(|p| p.extend(0.0)).collect();
     let tris = triangulate_face(&pts3);
-    let angles = rotations(&outline, free_rotation);
+    let angles = rotations(&outline, free_rotation, FREE_ANGLES);
     Ok(Prepared {
         area: a2.abs() / 2.0,
         outline,
@@ -127,11 +127,11 @@ fn grow(outline: &[DVec2], r: f64) -> Option<Vec<DVec2>> {
 }
 
 /// The allowed rotations: the four quarter turns, and with free rotation also
-/// [`FREE_ANGLES`] even steps and the quarter turns of the minimum-area bounding box.
-fn rotations(outline: &[DVec2], free: bool) -> Vec<f64> {
+/// `steps` even steps ([`FREE_ANGLES`] by default) and the quarter turns of the minimum-area bounding box.
+pub fn rotations(outline: &[DVec2], free: bool, steps: usize) -> Vec<f64> {
     let mut base = vec![0.0];
     if free {
-        base.extend((1..FREE_ANGLES).map(|k| k as f64 * TAU / FREE_ANGLES as f64));
+        base.extend((1..steps).map(|k| k as f64 * TAU / steps as f64));
         base.push(min_box_angle(outline));
     }
     let mut angles: Vec<f64> = base

@@ -1,7 +1,9 @@
-//! The page furniture drawn on every PDF page: a footer line inside the bottom
-//! [`super::FOOTER_MM`] (the "print at 100 %" note, the legend of line styles and
-//! "page i / n") and a 10 x 10 mm scale box with its label, put in a free spot of the page
-//! (bottom-left first; just above the footer if the page has no free spot). Also the
+//! The page furniture drawn on every PDF page, all inside the [`super::PAGE_MARGIN_MM`] page
+//! margins (printers cannot print the outer few millimetres): a footer line in the
+//! [`super::FOOTER_MM`] band just above the bottom margin (the "print at 100 %" note, the
+//! legend of line styles and "page i / n") and a 10 x 10 mm scale box with its label, put in a
+//! free spot of the page (bottom-left first; just above the footer if the page has no free
+//! spot). Also the
 //! Helvetica advance widths used to centre and right-align texts.
 //!
 //! Everything is built as drawing items (sheet coordinates, mm, y down) and rendered by the
@@ -15,9 +17,9 @@ use glam::DVec2;
 pub const SCALE_BOX_MM: f64 = 10.0;
 /// Distance of the footer's left and right ends from the page edges (mm).
 const INSET_MM: f64 = 10.0;
-/// Height of the footer's baseline above the page's bottom edge (mm): above the unprintable
-/// strip of common printers (about 3 to 5 mm), below a 10 mm margin.
-const BASELINE_MM: f64 = 5.5;
+/// Height of the footer's baseline above the page's bottom edge (mm): in the footer band,
+/// above the bottom margin (common printers cannot print the outer 3 to 5 mm).
+const BASELINE_MM: f64 = super::PAGE_MARGIN_MM + 3.0;
 /// Footer font size (mm), about 7 pt.
 const FONT_MM: f64 = 2.5;
 /// Length of a legend's line sample (mm).
@@ -27,7 +29,7 @@ const GAP_MM: f64 = 5.0;
 /// Clear space kept around the scale box and its label (mm).
 const CLEAR_MM: f64 = 1.5;
 /// Distance from the page edges within which the scale box is never put (mm).
-const EDGE_MM: f64 = 5.0;
+const EDGE_MM: f64 = super::PAGE_MARGIN_MM;
 /// Legend dash when no page uses the style (mm).
 const LEGEND_DASH_MM: f64 = 3.0;
 /// Legend gap when no page uses the style (mm).
@@ -104,11 +106,14 @@ pub fn furniture(
     let block = DVec2::new(b + 1.5 + label_w, b) + DVec2::splat(2.0 * CLEAR_MM);
     let area = (
         DVec2::splat(EDGE_MM),
-        DVec2::new(w - EDGE_MM, h - super::FOOTER_MM),
+        DVec2::new(w - EDGE_MM, h - super::PAGE_MARGIN_MM - super::FOOTER_MM),
     );
     let corner = free_spot(d, block, area)
         .map(|p| p + DVec2::splat(CLEAR_MM))
-        .unwrap_or(DVec2::new(INSET_MM, h - super::FOOTER_MM - b - CLEAR_MM));
+        .unwrap_or(DVec2::new(
+            INSET_MM,
+            h - super::PAGE_MARGIN_MM - super::FOOTER_MM - b - CLEAR_MM,
+        ));
     let (x0, y0) = (corner.x, corner.y);
     paths.push(PathItem::sheet(
         Operation::Annotation,
@@ -218,7 +223,8 @@ mod tests {
         let sbox = &paths[0].points;
         assert!(sbox.iter().all(|q| q.x > 105.0 || q.y < 150.0), "{sbox:?}");
         for q in paths.iter().skip(1).flat_map(|p| p.points.iter()) {
-            assert!(q.y >= 297.0 - super::super::FOOTER_MM && q.y <= 297.0);
+            let band = 297.0 - super::super::PAGE_MARGIN_MM;
+            assert!(q.y >= band - super::super::FOOTER_MM && q.y <= band);
         }
         let right = texts
             .iter()
