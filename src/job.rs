@@ -448,6 +448,7 @@ impl Job {
             seed: self.net.seed,
             restarts: self.net.restarts,
             tab_mm: self.net.tabs_mm,
+            ..UnfoldOptions::default()
         }
     }
 }

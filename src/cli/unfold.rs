@@ -31,6 +31,14 @@ pub struct UnfoldCmd {
     #[arg(long, default_value_t = unfold::DEFAULT_RESTARTS,
           value_parser = super::args::ranged::<usize>(1, 10_000))]
     pub restarts: usize,
+    /// Time limit of the general search in seconds (default 5 s + 3 s per 1000 faces); when it
+    /// is reached, the best net found so far is written, with a note.
+    #[arg(long, allow_negative_numbers = true)]
+    pub time_limit: Option<f64>,
+    /// Largest piece, `WxH` in mm or a sheet name (`A4`, `bed-600x400`, ...; its printable
+    /// area, inside the margins), or `none`. Default: the printable area of A4.
+    #[arg(long, default_value = DEFAULT_MAX_PIECE)]
+    pub max_piece: String,
     /// The net as JSON.
     #[arg(short = 'o', long)]
     pub output: PathBuf,
@@ -40,6 +48,57 @@ pub struct UnfoldCmd {
     /// A preview SVG of the net.
     #[arg(long)]
     pub svg: Option<PathBuf>,
+}
+
+/// Default `--max-piece`: the default sheet of a job.
+pub const DEFAULT_MAX_PIECE: &str = "A4";
+
+/// Largest time limit (s): a day.
+pub const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+
+/// Checks `--time-limit`.
+pub fn time_limit(t: Option<f64>) -> Result<Option<f64>, CliError> {
+    match t {
+        Some(t) if !(t.is_finite() && t > 0.0 && t <= MAX_TIME_LIMIT_S) => Err(CliError::input(
+            format!("time-limit = {t} is out of range: allowed 0 < time-limit <= {MAX_TIME_LIMIT_S} (s)"),
+        )),
+        t => Ok(t),
+    }
+}
+
+/// Parses `--max-piece`: `none`, `WxH` (mm) or a sheet name of the built-in catalogue (its
+/// printable area: the size less the margin on every side).
+pub fn max_piece(text: &str) -> Result<Option<(f64, f64)>, CliError> {
+    let t = text.trim();
+    if t.eq_ignore_ascii_case("none") {
+        return Ok(None);
+    }
+    let bad = |why: &str| {
+        CliError::input(format!(
+            "max-piece = {t:?} {why}: allowed `none`, `WxH` in mm (each 1..=10000) or a sheet \
+             name (see `wovenfold sheets --list`)"
+        ))
+    };
+    if let Some((w, h)) = t.split_once(['x', 'X'])
+        && let (Ok(w), Ok(h)) = (w.trim().parse::<f64>(), h.trim().parse::<f64>())
+    {
+        let ok = |v: f64| v.is_finite() && (1.0..=10_000.0).contains(&v);
+        if !(ok(w) && ok(h)) {
+            return Err(bad("is out of range"));
+        }
+        return Ok(Some((w, h)));
+    }
+    let sheet = wovenfold::sheets::material::Catalogue::builtin()
+        .sheet(t)
+        .map_err(|_| bad("is not a size or a known sheet"))?;
+    let (w, h) = (
+        sheet.width_mm - 2.0 * sheet.margin_mm,
+        sheet.height_mm - 2.0 * sheet.margin_mm,
+    );
+    if !(w > 0.0 && h > 0.0) {
+        return Err(bad("has no printable area"));
+    }
+    Ok(Some((w, h)))
 }
 
 /// Validated unfolder options.
@@ -58,6 +117,7 @@ pub fn options(tabs: f64, seed: u64, restarts: usize) -> Result<UnfoldOptions, C
         seed,
         restarts,
         tab_mm: tabs,
+        ..UnfoldOptions::default()
     })
 }
 
@@ -74,6 +134,12 @@ pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
         "faces": u.mesh.faces.len(),
         "split_faces": u.split_faces.len(),
         "strategy": u.strategy,
+        "merged": {
+            "groups": u.merged.groups(),
+            "faces": u.merged.faces(),
+        },
+        "timed_out": u.timed_out,
+        "notes": u.notes,
         "tabs": {
             "full": u.tabs.full,
             "shrunk": u.tabs.shrunk,
@@ -118,7 +184,9 @@ pub fn load_mesh(path: &std::path::Path, size: Option<f64>) -> Result<Mesh, CliE
 }
 
 pub fn run(c: UnfoldCmd) -> CliResult {
-    let opts = options(c.tabs, c.seed, c.restarts)?;
+    let mut opts = options(c.tabs, c.seed, c.restarts)?;
+    opts.time_limit_s = time_limit(c.time_limit)?;
+    opts.max_piece_mm = max_piece(&c.max_piece)?;
     let (mesh, title) = match &c.mesh {
         Some(path) => (
             load_mesh(path, c.tile.size)?,

@@ -164,6 +164,14 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
         let (p, k) = placed[&face];
         &net.pieces[p].faces[k].polygon
     };
+    // Every face corner, so that endpoints on corners need no scan of the outline (a net of
+    // one face with 300,000 corners has 300,000 cut sides).
+    let corners: std::collections::HashSet<(usize, u64, u64)> = net
+        .pieces
+        .iter()
+        .flat_map(|p| p.faces.iter())
+        .flat_map(|f| f.polygon.iter().map(|q| (f.face, q.x.to_bits(), q.y.to_bits())))
+        .collect();
     // An endpoint: finite, in the piece's extent, on the outline of each given face.
     let endpoint = |field: String, q: DVec2, piece: usize, faces: &[usize]| {
         point(&field, q)?;
@@ -182,6 +190,10 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
             ));
         }
         for &f in faces {
+            // Endpoints are normally corners of the face, written bit for bit: found in O(1).
+            if corners.contains(&(f, q.x.to_bits(), q.y.to_bits())) {
+                continue;
+            }
             let d = outline_distance(q, polygon_of(f));
             if d > ext.tol {
                 return Err(bad(
@@ -238,14 +250,13 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
             ));
         }
     }
+    let cut_keys: std::collections::HashSet<(usize, usize, usize)> =
+        net.cuts.iter().map(|c| (c.edge, c.face, c.piece)).collect();
     for (pi, piece) in net.pieces.iter().enumerate() {
         for (ti, t) in piece.tabs.iter().enumerate() {
             let at = format!("pieces[{pi}].tabs[{ti}]");
             face_in(format!("{at}.face"), t.face, pi)?;
-            let on_cut = net
-                .cuts
-                .iter()
-                .any(|c| c.edge == t.edge && c.face == t.face && c.piece == pi);
+            let on_cut = cut_keys.contains(&(t.edge, t.face, pi));
             if !on_cut {
                 return Err(bad(
                     format!("{at}.edge"),

@@ -1,22 +1,34 @@
 //! The general search for any mesh: islands (connected groups of placed faces) are merged
 //! across dual edges in weighted order, Kruskal style, whenever the merged layout stays free of
-//! overlaps and the saddle cut rule still holds; then leftover islands are retried until no
-//! merge succeeds. Restarts with other weightings (steepest-edge directions, flatness and
-//! length, random perturbation) run in parallel; the best fold set wins (fewest pieces, then
-//! fewest tab-less tight vertices, then shortest cut length). Deterministic for a given seed and restart count.
+//! overlaps, fits the largest piece allowed and the saddle cut rule still holds; then leftover
+//! islands are retried until no merge succeeds. Edges between coplanar neighbours
+//! ([`super::coplanar::COPLANAR_DEG`]) always come first. Restarts with other weightings
+//! (steepest-edge directions, flatness and length, random perturbation) run in parallel; then a
+//! repair phase ([`repair`]) rebuilds the neighbourhoods of the smallest pieces. The best fold
+//! set wins (fewest pieces, then fewest tab-less tight vertices, then compactness, then shortest
+//! cut length). Deterministic for a given seed and restart count, unless the time limit stops
+//! the search (then [`Outcome::timed_out`] says so).
 
-use super::geom2::Rigid;
+use super::geom2::{Rigid, convex_hull};
 use super::overlap::{Grid, OVERLAP_EPS_MM};
-use super::{Prepared, SplitMix, UnfoldOptions};
+use super::{Prepared, SplitMix, UnfoldOptions, compact};
 use glam::{DVec2, DVec3};
 use rayon::prelude::*;
+use std::time::Instant;
 
 /// Restarts evaluated per batch; the search stops after a batch that reaches the lower bound
 /// (one piece per connected component). Fixed, so results do not depend on the thread count.
 const BATCH: usize = 4;
 
 /// Meshes with fewer faces than this run their restarts on one thread.
-const PARALLEL_FACES: usize = 200;
+pub const PARALLEL_FACES: usize = 200;
+
+/// [`super::coplanar::COPLANAR_DEG`] in radians.
+const COPLANAR_RAD: f64 = super::coplanar::COPLANAR_DEG * std::f64::consts::PI / 180.0;
+
+/// Weight taken off coplanar edges: more than every other term of a weight together, so they
+/// come first in every order.
+const COPLANAR_FIRST: f64 = 100.0;
 
 /// The outcome of one search run.
 #[derive(Debug, Clone)]
@@ -30,23 +42,65 @@ pub struct Outcome {
     /// Vertices left with one cut edge and a small angle defect, where no glue tab fits
     /// ([`super::tile_net::tight_leaves`]).
     pub tight: usize,
+    /// Compactness: the pieces' convex-hull areas over their face areas (1 for convex pieces,
+    /// larger for branchy ones), rounded to 1e-3 so that rounding never decides.
+    pub compactness: f64,
     /// Index of the restart that produced it.
     pub restart: usize,
+    /// True when the time limit stopped the search before its budget was spent.
+    pub timed_out: bool,
+    /// Notes for the user.
+    pub notes: Vec<String>,
 }
 
-/// Runs the general search with the options' seed and restart budget.
-pub fn search(prep: &Prepared, opts: &UnfoldOptions) -> Outcome {
+impl Outcome {
+    /// The ranking key (smaller is better).
+    fn key(&self) -> (usize, usize, f64, f64) {
+        (self.pieces, self.tight, self.compactness, self.cut_length)
+    }
+
+    pub(crate) fn better_than(&self, other: &Outcome) -> bool {
+        self.key().partial_cmp(&other.key()) == Some(std::cmp::Ordering::Less)
+    }
+}
+
+/// What every run shares: the time limit and the piece size limit.
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    /// Wall-clock deadline.
+    pub deadline: Instant,
+    /// Largest piece (width, height) in mm.
+    pub max_piece: Option<(f64, f64)>,
+}
+
+impl Limits {
+    pub fn expired(&self) -> bool {
+        Instant::now() >= self.deadline
+    }
+}
+
+/// Runs the general search with the options' seed and restart budget, then the repair phase,
+/// stopping early at the deadline.
+pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outcome {
+    // Tabs stand up to their width outside a piece's outline, on every side.
+    let limits = Limits {
+        deadline,
+        max_piece: opts
+            .max_piece_mm
+            .map(|(w, h)| ((w - 2.0 * opts.tab_mm).max(0.0), (h - 2.0 * opts.tab_mm).max(0.0))),
+    };
     let lower = components(prep);
     let defects = prep.mesh.angle_defects();
     let restarts = opts.restarts.max(1);
     let mut best: Option<Outcome> = None;
     let mut start = 0;
+    let mut timed_out = false;
     while start < restarts {
         let end = (start + BATCH).min(restarts);
         let one = |r: usize| {
             let order = edge_order(prep, r, opts.seed);
-            let mut o = run(prep, &order, r);
-            o.tight = super::tile_net::tight_leaves(prep, &o.fold, &defects);
+            let mut o = run(prep, &order, r, &limits);
+            finish(prep, &mut o, &defects);
             o
         };
         // Threads cost more than they save on small meshes; the result is the same either way.
@@ -56,20 +110,48 @@ pub fn search(prep: &Prepared, opts: &UnfoldOptions) -> Outcome {
             (start..end).into_par_iter().map(one).collect()
         };
         for o in batch {
-            let better = match &best {
-                None => true,
-                Some(b) => (o.pieces, o.tight, o.cut_length) < (b.pieces, b.tight, b.cut_length),
-            };
-            if better {
+            timed_out |= o.timed_out;
+            if best.as_ref().is_none_or(|b| o.better_than(b)) {
                 best = Some(o);
             }
         }
-        if best.as_ref().is_some_and(|b| b.pieces <= lower) {
+        if best.as_ref().is_some_and(|b| b.pieces <= lower) || timed_out || limits.expired() {
+            timed_out |= end < restarts && limits.expired();
             break;
         }
         start = end;
     }
-    best.expect("at least one restart")
+    let mut best = best.expect("at least one restart");
+    if best.pieces > lower && !timed_out {
+        best = super::repair::repair(prep, opts, &limits, best, &defects, lower);
+    }
+    best.timed_out |= timed_out;
+    best
+}
+
+/// Fills in the measures of a finished run.
+pub(crate) fn finish(prep: &Prepared, o: &mut Outcome, defects: &[f64]) {
+    o.tight = super::tile_net::tight_leaves(prep, &o.fold, defects);
+    o.compactness = if std::env::var_os("WF_NO_COMPACT").is_some() { 0.0 } else { compactness(prep, &o.fold) };
+}
+
+/// Sum of the pieces' convex-hull areas over the sum of their face areas, rounded to 1e-3.
+pub fn compactness(prep: &Prepared, fold: &[bool]) -> f64 {
+    let pieces = prep.place(fold);
+    let (mut hull, mut area) = (0.0, 0.0);
+    for p in &pieces {
+        let pts: Vec<DVec2> = p.iter().flat_map(|(_, poly)| poly.iter().copied()).collect();
+        hull += compact::hull_area(&convex_hull(&pts));
+        area += p
+            .iter()
+            .map(|(_, poly)| 0.5 * super::geom2::signed_area2(poly).abs())
+            .sum::<f64>();
+    }
+    if area > 0.0 {
+        (hull / area * 1e3).round() / 1e3
+    } else {
+        1.0
+    }
 }
 
 /// Number of connected components of the dual graph (a lower bound on the piece count).
@@ -78,7 +160,7 @@ pub fn components(prep: &Prepared) -> usize {
 }
 
 /// Dual edge indices in the order restart `r` tries them.
-fn edge_order(prep: &Prepared, r: usize, seed: u64) -> Vec<usize> {
+pub fn edge_order(prep: &Prepared, r: usize, seed: u64) -> Vec<usize> {
     let g = &prep.dual.graph;
     let mut rng = SplitMix::new(seed ^ (r as u64).wrapping_mul(0xA24B_AED4_963E_E407));
     let max_len = g
@@ -106,6 +188,9 @@ fn edge_order(prep: &Prepared, r: usize, seed: u64) -> Vec<usize> {
                 x += 1.0;
             }
             x += noise * rng.next_f64();
+            if d.fold_angle.abs() < COPLANAR_RAD && std::env::var_os("WF_NO_FIRST").is_none() {
+                x -= COPLANAR_FIRST;
+            }
             (x, i.index())
         })
         .collect();
@@ -146,10 +231,15 @@ fn steepest_cuts(prep: &Prepared, c: DVec3) -> Vec<bool> {
 struct Island {
     faces: Vec<usize>,
     grid: Grid,
+    /// Convex hull of the placed faces (kept only with a piece size limit).
+    hull: Vec<DVec2>,
 }
 
+/// Merge attempts between two looks at the clock.
+const CLOCK_EVERY: usize = 512;
+
 /// One greedy run over the given order of dual edges.
-fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
+pub fn run(prep: &Prepared, order: &[usize], restart: usize, limits: &Limits) -> Outcome {
     let mesh = prep.mesh;
     let nf = mesh.faces.len();
     let cell = 2.0 * prep.typical_edge;
@@ -161,12 +251,20 @@ fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
             for t in prep.face_tris(f, &placed[f]) {
                 grid.insert(f, t);
             }
+            let hull = if limits.max_piece.is_some() {
+                convex_hull(&placed[f])
+            } else {
+                Vec::new()
+            };
             Island {
                 faces: vec![f],
                 grid,
+                hull,
             }
         })
         .collect();
+    let mut attempts = 0usize;
+    let mut timed_out = false;
     let mut fold = vec![false; prep.topo.edges.len()];
     let mut degree = vec![0usize; mesh.positions.len()];
     for e in &prep.topo.edges {
@@ -176,9 +274,14 @@ fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
     let mut folds_at = vec![0usize; mesh.positions.len()];
     let g = &prep.dual.graph;
 
-    for _pass in 0..4 {
+    'passes: for _pass in 0..4 {
         let mut progress = false;
         for &di in order {
+            attempts += 1;
+            if attempts % CLOCK_EVERY == 0 && limits.expired() {
+                timed_out = true;
+                break 'passes;
+            }
             let de = petgraph::graph::EdgeIndex::new(di);
             let d = &g[de];
             let e = d.edge;
@@ -221,14 +324,28 @@ fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
             if clash {
                 continue;
             }
+            let hull = match limits.max_piece {
+                Some((w, h)) => {
+                    let moved_hull: Vec<DVec2> =
+                        islands[small].hull.iter().map(|&p| t.apply(p)).collect();
+                    let hull = compact::hull_union(&islands[big].hull, &moved_hull);
+                    if !compact::fits(&hull, w, h) {
+                        continue;
+                    }
+                    hull
+                }
+                None => Vec::new(),
+            };
             // Commit.
             let small_island = std::mem::replace(
                 &mut islands[small],
                 Island {
                     faces: Vec::new(),
                     grid: Grid::new(cell, OVERLAP_EPS_MM),
+                    hull: Vec::new(),
                 },
             );
+            islands[big].hull = hull;
             for (h, mut poly) in moved {
                 if h == small_f {
                     poly[prep.corner_of(h, u)] = pu;
@@ -264,6 +381,9 @@ fn run(prep: &Prepared, order: &[usize], restart: usize) -> Outcome {
         pieces,
         cut_length,
         tight: 0,
+        compactness: 0.0,
         restart,
+        timed_out,
+        notes: Vec::new(),
     }
 }

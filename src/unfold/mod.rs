@@ -9,12 +9,16 @@
 //! - [`Prepared`]: per-face data every strategy shares; [`Prepared::net`] turns a fold set into
 //!   a net.
 
+pub mod coplanar;
 pub mod dual;
 pub mod geom2;
+pub mod compact;
 pub mod greedy;
 pub mod overlap;
+pub mod repair;
 pub mod tabs;
 pub mod tile_net;
+pub mod triangulate;
 
 use crate::mesh::{Mesh, Topology, metrics};
 use crate::net::{Cut, Fold, FoldKind, Net, NetFace, Piece};
@@ -30,6 +34,18 @@ pub const DEFAULT_RESTARTS: usize = 16;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 1;
 
+/// Fixed part of the default time limit (seconds).
+pub const TIME_LIMIT_BASE_S: f64 = 5.0;
+/// Default time limit per 1000 faces (seconds), on top of [`TIME_LIMIT_BASE_S`].
+pub const TIME_LIMIT_PER_1000_FACES_S: f64 = 3.0;
+
+/// The default time limit for a mesh of `faces` faces: 5 s + 3 s per 1000 faces. The searches
+/// normally end long before it (their budgets are counted in restarts and steps, not seconds,
+/// so that results do not depend on the machine); it only bounds hostile inputs.
+pub fn default_time_limit(faces: usize) -> f64 {
+    TIME_LIMIT_BASE_S + TIME_LIMIT_PER_1000_FACES_S * faces as f64 / 1000.0
+}
+
 /// Settings of the unfolder.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UnfoldOptions {
@@ -39,6 +55,12 @@ pub struct UnfoldOptions {
     pub restarts: usize,
     /// Glue-tab width in mm (0 = no tabs).
     pub tab_mm: f64,
+    /// Wall-clock limit of the general search in seconds (`None`: [`default_time_limit`]).
+    /// When it is reached the best net found so far is returned, with a note.
+    pub time_limit_s: Option<f64>,
+    /// Largest piece (width, height) in mm, e.g. a sheet's printable area: the general search
+    /// never joins faces into a piece that fits neither way round. `None`: no limit.
+    pub max_piece_mm: Option<(f64, f64)>,
 }
 
 impl Default for UnfoldOptions {
@@ -47,6 +69,8 @@ impl Default for UnfoldOptions {
             seed: DEFAULT_SEED,
             restarts: DEFAULT_RESTARTS,
             tab_mm: DEFAULT_TAB_MM,
+            time_limit_s: None,
+            max_piece_mm: None,
         }
     }
 }
@@ -63,6 +87,12 @@ pub enum UnfoldError {
     /// A face is degenerate (zero area or fewer than 3 distinct vertices).
     #[error("face {face} is degenerate (area {area:e}); remove it or repair the mesh")]
     DegenerateFace { face: usize, area: f64 },
+    /// The mesh is flat to a point or larger than [`MAX_EXTENT_MM`].
+    #[error(
+        "the mesh's largest side is {extent:e} mm: allowed above 0 and up to 1e5 mm (scale it, e.g. \
+         with --size)"
+    )]
+    Extent { extent: f64 },
     /// A face index is out of range.
     #[error("face {face} refers to vertex {index}, but the mesh has {vertices} vertices")]
     BadIndex {
@@ -70,6 +100,45 @@ pub enum UnfoldError {
         index: usize,
         vertices: usize,
     },
+}
+
+/// Average number of grid cells a face triangle may cover (see [`grid_cell`]).
+pub const GRID_COVER: f64 = 16.0;
+
+/// The overlap grid cell: `start` (twice the median edge), doubled until the triangles' boxes
+/// cover at most [`GRID_COVER`] cells per triangle (plus a constant), so that a mesh with a few
+/// huge faces among small ones (a cube with one vertex pulled 1000 times its size away), or a
+/// face of 300,000 corners, cannot fill memory with cells. Scale-free: it depends on the ratios
+/// of sizes only.
+pub fn grid_cell(local: &[Vec<DVec2>], tris: &[Vec<[usize; 3]>], start: f64) -> f64 {
+    let boxes: Vec<DVec2> = local
+        .iter()
+        .zip(tris)
+        .flat_map(|(poly, ts)| {
+            ts.iter().map(move |t| {
+                let (lo, hi) = geom2::bbox(t.iter().map(|&i| poly[i]));
+                // Any orientation of the triangle fits in a square of its diameter.
+                DVec2::splat((hi - lo).length())
+            })
+        })
+        .collect();
+    let budget = GRID_COVER * boxes.len() as f64 + 64.0;
+    let mut cell = if start.is_finite() && start > 0.0 {
+        start
+    } else {
+        boxes.iter().map(|b| b.x).fold(0.0, f64::max).max(f64::MIN_POSITIVE)
+    };
+    for _ in 0..2100 {
+        let cover: f64 = boxes
+            .iter()
+            .map(|b| (b.x / cell + 2.0) * (b.y / cell + 2.0))
+            .sum();
+        if cover <= budget {
+            break;
+        }
+        cell *= 2.0;
+    }
+    cell
 }
 
 /// Per-face data shared by every strategy: the mesh, its topology, its dual graph, every face
@@ -89,7 +158,9 @@ pub struct Prepared<'m> {
     /// Required number of cut edges at each vertex: ceil(angle sum / 2 pi) for interior
     /// vertices with angle sum above 2 pi, else 1 (0 on an open boundary).
     pub required_cuts: Vec<usize>,
-    /// A typical edge length (median), for grid sizes.
+    /// Half the overlap grids' cell size: the median edge length, raised (doubling) until the
+    /// faces' triangles cover at most [`GRID_COVER`] cells each on average ([`grid_cell`]), so
+    /// that grids stay linear in the faces whatever the spread of sizes.
     pub typical_edge: f64,
 }
 
@@ -122,8 +193,8 @@ impl<'m> Prepared<'m> {
         let local: Vec<Vec<DVec2>> = (0..mesh.faces.len())
             .map(|f| flatten(&mesh.face_points(f)))
             .collect();
-        let tris = (0..mesh.faces.len())
-            .map(|f| crate::mesh::stl::triangulate_face(&mesh.face_points(f)))
+        let tris: Vec<Vec<[usize; 3]>> = (0..mesh.faces.len())
+            .map(|f| triangulate::face_triangles(&mesh.face_points(f), &local[f]))
             .collect();
         let sums = mesh.angle_sums();
         let mut boundary = vec![false; mesh.positions.len()];
@@ -148,7 +219,8 @@ impl<'m> Prepared<'m> {
             .map(|e| mesh.positions[e.v[0]].distance(mesh.positions[e.v[1]]))
             .collect();
         lens.sort_by(f64::total_cmp);
-        let typical_edge = lens.get(lens.len() / 2).copied().unwrap_or(1.0);
+        let median = lens.get(lens.len() / 2).copied().unwrap_or(1.0);
+        let typical_edge = 0.5 * grid_cell(&local, &tris, 2.0 * median);
         Ok(Self {
             mesh,
             topo,
@@ -401,7 +473,19 @@ pub struct Unfolding {
     pub overlaps: usize,
     /// Tab placement report.
     pub tabs: tabs::TabReport,
+    /// Coplanar neighbours merged into one face: for every face of [`Unfolding::mesh`], the
+    /// input faces it is made of ([`coplanar`]).
+    pub merged: coplanar::Merged,
+    /// What the search could not do as asked (time limit reached, a face larger than the
+    /// largest piece allowed, ...), one sentence each.
+    pub notes: Vec<String>,
+    /// True when the time limit stopped the search (the net is then the best found so far,
+    /// and may depend on the machine's speed).
+    pub timed_out: bool,
 }
+
+/// Rounds of coplanar merging (each round usually finds nothing after the first).
+const MERGE_PASSES: usize = 4;
 
 /// Gap between pieces in the net's own arrangement (mm).
 pub const PIECE_GAP_MM: f64 = 5.0;
@@ -410,13 +494,65 @@ pub const PIECE_GAP_MM: f64 = 5.0;
 /// otherwise (and as a fallback), then tabs, then every piece turned to its smallest bounding
 /// box and the pieces set side by side.
 pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldError> {
+    let start = std::time::Instant::now();
+    check_input(mesh)?;
     let (planar, split_faces) = planarize(mesh, crate::tolerance::PLANARITY_REL);
+    // Input face of every planarised face (a split face gives n - 2 triangles).
+    let mut split_iter = split_faces.iter().peekable();
+    let mut input_of = Vec::with_capacity(planar.faces.len());
+    for (f, l) in mesh.faces.iter().enumerate() {
+        let k = if split_iter.peek() == Some(&&f) {
+            split_iter.next();
+            l.len() - 2
+        } else {
+            1
+        };
+        input_of.extend(std::iter::repeat_n(f, k));
+    }
+    // Merge until nothing more merges (a face refused early may join once its neighbours
+    // have), composing the origins back to input faces.
+    let mut planar = planar;
+    let mut origin: Vec<Vec<usize>> = input_of.iter().map(|&f| vec![f]).collect();
+    for _ in 0..if std::env::var_os("WF_NO_MERGE").is_some() { 0 } else { MERGE_PASSES } {
+        let (next, m) = coplanar::merge_coplanar(&planar);
+        if m.groups() == 0 {
+            break;
+        }
+        origin = m
+            .origin
+            .iter()
+            .map(|o| {
+                let mut v: Vec<usize> = o.iter().flat_map(|&f| origin[f].iter().copied()).collect();
+                v.sort_unstable();
+                v.dedup();
+                v
+            })
+            .collect();
+        planar = next;
+    }
+    let merged = coplanar::Merged { origin };
     let (planar, dissolved) = dissolve_collinear(&planar);
     let prep = Prepared::new(&planar)?;
+    let mut notes = Vec::new();
+    let mut timed_out = false;
     let layouts = tile_net::unfold_tile(&prep);
     let (mut net, tabs, strategy) = if layouts.is_empty() {
-        let fold = greedy::search(&prep, opts).fold;
-        let mut net = prep.net(&fold);
+        let limit = opts
+            .time_limit_s
+            .unwrap_or_else(|| default_time_limit(planar.faces.len()));
+        let deadline = start + std::time::Duration::from_secs_f64(limit.clamp(0.0, 1e9));
+        let found = greedy::search(&prep, opts, deadline);
+        if found.timed_out {
+            timed_out = true;
+            notes.push(format!(
+                "the time limit ({limit} s) stopped the search: this is the best net found so \
+                 far ({} pieces) and may differ on a faster or slower machine; raise \
+                 --time-limit for a complete search",
+                found.pieces
+            ));
+        }
+        notes.extend(found.notes.iter().cloned());
+        let mut net = prep.net(&found.fold);
         let tabs = tabs::add_tabs(&prep, &mut net, opts.tab_mm);
         (net, tabs, Strategy::General)
     } else {
@@ -439,7 +575,19 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
         let (net, t) = best.expect("at least one layout");
         (net, t, Strategy::Tile)
     };
-    arrange(&mut net);
+    arrange(&mut net, opts.max_piece_mm);
+    if let Some((w, h)) = opts.max_piece_mm {
+        let over = (0..net.pieces.len())
+            .filter(|&p| !compact::fits(&geom2::convex_hull(&net.piece_points(p)), w, h))
+            .count();
+        if over > 0 {
+            notes.push(format!(
+                "{over} pieces (with their tabs) do not fit the largest piece allowed ({w} x {h} \
+                 mm): a single face or the tile's one-piece net is larger; split them or choose \
+                 a larger sheet"
+            ));
+        }
+    }
     let overlaps = prep.count_overlaps(&net);
     drop(prep);
     Ok(Unfolding {
@@ -450,16 +598,43 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
         strategy,
         overlaps,
         tabs,
+        merged,
+        notes,
+        timed_out,
     })
+}
+
+/// Largest extent (mm) of a mesh the unfolder accepts: 100 m. Net coordinates stay far inside
+/// the net format's limit ([`crate::net::MAX_NET_COORD_MM`]), and no size that a grid
+/// is derived from can overflow.
+pub const MAX_EXTENT_MM: f64 = 1.0e5;
+
+/// Refuses meshes the unfolder cannot size anything from: no faces, non-finite or bad vertex
+/// references, or an extent that is zero or beyond [`MAX_EXTENT_MM`].
+fn check_input(mesh: &Mesh) -> Result<(), UnfoldError> {
+    if mesh.faces.is_empty() {
+        return Err(UnfoldError::Empty);
+    }
+    if let Some(v) = mesh.positions.iter().position(|p| !p.is_finite()) {
+        return Err(UnfoldError::NonFinite { vertex: v });
+    }
+    let (lo, hi) = mesh.bounds().ok_or(UnfoldError::Empty)?;
+    let extent = (hi - lo).max_element();
+    if !(extent > 0.0 && extent <= MAX_EXTENT_MM) {
+        return Err(UnfoldError::Extent { extent });
+    }
+    Ok(())
 }
 
 /// Turns every piece to the orientation of its smallest-area bounding box (landscape) and
 /// places the pieces left to right, bottoms aligned at y = 0, [`PIECE_GAP_MM`] apart.
-pub fn arrange(net: &mut Net) {
+/// With `max_piece` (width, height in mm), orientations in which the piece fits that box
+/// (either way round) come first.
+pub fn arrange(net: &mut Net, max_piece: Option<(f64, f64)>) {
     let mut x = 0.0;
     for pid in 0..net.pieces.len() {
         let hull = geom2::convex_hull(&net.piece_points(pid));
-        let mut best = (f64::INFINITY, 0.0);
+        let mut best = (true, f64::INFINITY, 0.0);
         for i in 0..hull.len() {
             let d = hull[(i + 1) % hull.len()] - hull[i];
             let ang = -d.y.atan2(d.x);
@@ -467,16 +642,18 @@ pub fn arrange(net: &mut Net) {
             let (lo, hi) = geom2::bbox(hull.iter().map(|&p| r.apply(p)));
             let (w, h) = (hi.x - lo.x, hi.y - lo.y);
             let a = w * h;
+            let misfit = max_piece.is_some_and(|(mw, mh)| !compact::box_fits(w, h, mw, mh));
             // Prefer landscape among equal areas.
             let ang = if h > w {
                 ang + std::f64::consts::FRAC_PI_2
             } else {
                 ang
             };
-            if a < best.0 - 1e-9 {
-                best = (a, ang);
+            if (misfit, a) < (best.0, best.1 - 1e-9) {
+                best = (misfit, a, ang);
             }
         }
+        let best = (best.1, best.2);
         let r = Rigid::rotation(best.1);
         let (lo, hi) = geom2::bbox(hull.iter().map(|&p| r.apply(p)));
         let t = Rigid {

@@ -62,12 +62,20 @@ struct Item {
     hi: DVec2,
 }
 
+/// Triangles whose bounding box covers more than this many grid cells are kept in one list
+/// that every query scans, and queries covering more cells scan every stored triangle: so no
+/// single triangle (a face far larger than the cell, coordinates far from the others) can make
+/// an insert or a query cost more than the grid holds, whatever the coordinates.
+pub const MAX_CELLS: i64 = 256;
+
 /// A uniform grid of triangles for overlap queries.
 #[derive(Debug, Clone)]
 pub struct Grid {
     cell: f64,
     items: Vec<Item>,
     map: HashMap<(i64, i64), Vec<u32>>,
+    /// Triangles covering more than [`MAX_CELLS`] cells.
+    big: Vec<u32>,
     eps: f64,
 }
 
@@ -82,15 +90,39 @@ impl Grid {
             },
             items: Vec::new(),
             map: HashMap::new(),
+            big: Vec::new(),
             eps,
         }
     }
 
-    fn cells(&self, lo: DVec2, hi: DVec2) -> impl Iterator<Item = (i64, i64)> + use<> {
+    /// The cell range of a box, and whether it covers more than [`MAX_CELLS`] cells.
+    fn range(&self, lo: DVec2, hi: DVec2) -> ([i64; 4], bool) {
         let c = self.cell;
         let (x0, y0) = ((lo.x / c).floor() as i64, (lo.y / c).floor() as i64);
         let (x1, y1) = ((hi.x / c).floor() as i64, (hi.y / c).floor() as i64);
+        let w = x1.saturating_sub(x0).saturating_add(1);
+        let h = y1.saturating_sub(y0).saturating_add(1);
+        ([x0, y0, x1, y1], w.saturating_mul(h) > MAX_CELLS)
+    }
+
+    fn cells(r: [i64; 4]) -> impl Iterator<Item = (i64, i64)> {
+        let [x0, y0, x1, y1] = r;
         (x0..=x1).flat_map(move |x| (y0..=y1).map(move |y| (x, y)))
+    }
+
+    /// Ids of the stored triangles that may meet the box (with repeats).
+    fn candidates(&self, lo: DVec2, hi: DVec2) -> Box<dyn Iterator<Item = u32> + '_> {
+        let (r, huge) = self.range(lo, hi);
+        if huge {
+            return Box::new(0..self.items.len() as u32);
+        }
+        Box::new(
+            self.big.iter().copied().chain(
+                Self::cells(r)
+                    .filter_map(|c| self.map.get(&c))
+                    .flat_map(|ids| ids.iter().copied()),
+            ),
+        )
     }
 
     /// Number of stored triangles.
@@ -111,7 +143,12 @@ impl Grid {
         let (lo, hi) = tri_box(&tri);
         let id = self.items.len() as u32;
         self.items.push(Item { owner, tri, lo, hi });
-        for c in self.cells(lo, hi) {
+        let (r, huge) = self.range(lo, hi);
+        if huge {
+            self.big.push(id);
+            return;
+        }
+        for c in Self::cells(r) {
             self.map.entry(c).or_default().push(id);
         }
     }
@@ -134,23 +171,18 @@ impl Grid {
         let tri = ccw(tri, self.eps)?;
         let (lo, hi) = tri_box(&tri);
         let e = eps;
-        for c in self.cells(lo, hi) {
-            let Some(ids) = self.map.get(&c) else {
+        for id in self.candidates(lo, hi) {
+            let it = &self.items[id as usize];
+            if it.lo.x >= hi.x - e
+                || it.hi.x <= lo.x + e
+                || it.lo.y >= hi.y - e
+                || it.hi.y <= lo.y + e
+                || skip(it.owner)
+            {
                 continue;
-            };
-            for &id in ids {
-                let it = &self.items[id as usize];
-                if it.lo.x >= hi.x - e
-                    || it.hi.x <= lo.x + e
-                    || it.lo.y >= hi.y - e
-                    || it.hi.y <= lo.y + e
-                    || skip(it.owner)
-                {
-                    continue;
-                }
-                if triangles_overlap(&it.tri, &tri, e) {
-                    return Some(it.owner);
-                }
+            }
+            if triangles_overlap(&it.tri, &tri, e) {
+                return Some(it.owner);
             }
         }
         None
@@ -164,21 +196,16 @@ impl Grid {
         let (lo, hi) = tri_box(&tri);
         let e = self.eps;
         let mut out = Vec::new();
-        for c in self.cells(lo, hi) {
-            let Some(ids) = self.map.get(&c) else {
-                continue;
-            };
-            for &id in ids {
-                let it = &self.items[id as usize];
-                if it.lo.x < hi.x - e
-                    && it.hi.x > lo.x + e
-                    && it.lo.y < hi.y - e
-                    && it.hi.y > lo.y + e
-                    && !skip(it.owner)
-                    && triangles_overlap(&it.tri, &tri, e)
-                {
-                    out.push(it.owner);
-                }
+        for id in self.candidates(lo, hi) {
+            let it = &self.items[id as usize];
+            if it.lo.x < hi.x - e
+                && it.hi.x > lo.x + e
+                && it.lo.y < hi.y - e
+                && it.hi.y > lo.y + e
+                && !skip(it.owner)
+                && triangles_overlap(&it.tri, &tri, e)
+            {
+                out.push(it.owner);
             }
         }
         out.sort_unstable();
@@ -233,5 +260,18 @@ mod tests {
         assert_eq!(g.first_overlap(q, |_| false), Some(7));
         assert_eq!(g.first_overlap(q, |o| o == 7), None);
         assert_eq!(g.all_overlaps(q, |_| false), vec![7]);
+    }
+
+    #[test]
+    fn huge_triangles_are_found_without_filling_the_grid() {
+        let mut g = Grid::new(1e-3, OVERLAP_EPS_MM);
+        g.insert(1, t([(0., 0.), (1e5, 0.), (0., 1e5)]));
+        g.insert(2, t([(2e5, 0.), (2e5 + 1e-3, 0.), (2e5, 1e-3)]));
+        assert!(g.map.len() <= MAX_CELLS as usize);
+        assert_eq!(g.big.len(), 1);
+        // A small query inside the huge triangle, a huge query over the small one.
+        assert_eq!(g.first_overlap(t([(1., 1.), (2., 1.), (1., 2.)]), |_| false), Some(1));
+        let q = t([(1.5e5, -1e5), (3e5, -1e5), (1.5e5, 1e5)]);
+        assert_eq!(g.all_overlaps(q, |_| false), vec![2]);
     }
 }

@@ -1,0 +1,278 @@
+//! Unfolding quality (issue 12): coplanar neighbours are merged and never cut, a subdivided
+//! open box unfolds into one piece cut only along the box's edges, every piece fits the sheet,
+//! the shared meshes need no more pieces than the Blender baseline of
+//! `../shared/meshes/SOURCES.md`, and the search is deterministic. Every net is also checked by
+//! the independent routines of tests/common/net_check.rs.
+
+mod common;
+
+use common::net_check::*;
+use glam::DVec3;
+use std::collections::HashMap;
+use std::path::Path;
+use wovenfold::mesh::obj::read_obj;
+use wovenfold::mesh::{Mesh, Topology};
+use wovenfold::unfold::coplanar::{COPLANAR_DEG, merge_coplanar};
+use wovenfold::unfold::geom2::convex_hull;
+use wovenfold::unfold::{self, UnfoldOptions, Unfolding, compact};
+
+fn check_all(u: &Unfolding, what: &str) {
+    assert_isometric(&u.mesh, &u.net, 1e-9);
+    assert_forest(&u.mesh, &u.net);
+    assert_saddle_rule(&u.mesh, &u.net);
+    let missing = assert_cuts(&u.mesh, &u.net);
+    assert_eq!(missing, u.tabs.missing + u.tabs.short, "{what}: missing tabs");
+    let area = max_overlap_area(&u.net);
+    assert!(area < 1e-4, "{what}: overlap area {area:e} mm^2");
+    assert_eq!(u.overlaps, 0, "{what}: overlaps");
+    let err = fold_back_error(&u.mesh, &u.net);
+    assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
+}
+
+/// Cut edges between faces whose normals differ by less than [`COPLANAR_DEG`].
+fn coplanar_cuts(u: &Unfolding) -> usize {
+    let topo = Topology::new(&u.mesh);
+    let mut edges: Vec<usize> = u
+        .net
+        .cuts
+        .iter()
+        .map(|c| c.edge)
+        .filter(|&e| {
+            let ed = &topo.edges[e];
+            ed.is_manifold_consistent() && {
+                let (f, g) = (ed.uses[0].face, ed.uses[1].face);
+                match (u.mesh.face_normal(f), u.mesh.face_normal(g)) {
+                    (Some(a), Some(b)) => a.angle_between(b) < COPLANAR_DEG.to_radians(),
+                    _ => false,
+                }
+            }
+        })
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
+    edges.len()
+}
+
+/// Nothing left to merge: merging the unfolded mesh's faces again changes nothing.
+fn assert_merged(u: &Unfolding, what: &str) {
+    let (again, m) = merge_coplanar(&u.mesh);
+    assert_eq!(m.groups(), 0, "{what}: {} more merges possible", m.groups());
+    assert_eq!(again.faces.len(), u.mesh.faces.len());
+}
+
+/// A box of side `k` cells of `cell` mm, without its top, every side an k x k grid of quads
+/// (split into two triangles each when `split`).
+fn open_box(k: usize, cell: f64, split: bool) -> Mesh {
+    let mut index: HashMap<[usize; 3], usize> = HashMap::new();
+    let mut pos = Vec::new();
+    let mut vid = |p: [usize; 3]| {
+        *index.entry(p).or_insert_with(|| {
+            pos.push(DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * cell);
+            pos.len() - 1
+        })
+    };
+    // (origin, u, v) with u x v the outward normal.
+    let sides: [([usize; 3], [usize; 3], [usize; 3]); 5] = [
+        ([0, 0, 0], [0, 1, 0], [1, 0, 0]), // bottom, -z
+        ([0, 0, 0], [1, 0, 0], [0, 0, 1]), // front, -y
+        ([0, k, 0], [0, 0, 1], [1, 0, 0]), // back, +y
+        ([0, 0, 0], [0, 0, 1], [0, 1, 0]), // left, -x
+        ([k, 0, 0], [0, 1, 0], [0, 0, 1]), // right, +x
+    ];
+    let mut faces = Vec::new();
+    for (o, u, v) in sides {
+        let p = |a: usize, b: usize| [0, 1, 2].map(|i| o[i] + a * u[i] + b * v[i]);
+        for a in 0..k {
+            for b in 0..k {
+                let q = [p(a, b), p(a + 1, b), p(a + 1, b + 1), p(a, b + 1)].map(&mut vid);
+                if split {
+                    faces.push(vec![q[0], q[1], q[2]]);
+                    faces.push(vec![q[0], q[2], q[3]]);
+                } else {
+                    faces.push(q.to_vec());
+                }
+            }
+        }
+    }
+    Mesh::new(pos, faces)
+}
+
+#[test]
+fn a_subdivided_open_box_is_one_piece_cut_along_its_edges() {
+    for (k, split) in [(3, false), (4, false), (4, true), (5, true)] {
+        let what = format!("k = {k}, split = {split}");
+        let side = 40.0;
+        let m = open_box(k, side / k as f64, split);
+        let u = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+        assert_eq!(u.net.pieces.len(), 1, "{what}");
+        assert_eq!(u.mesh.faces.len(), 5, "{what}: sides merged");
+        assert_eq!(u.merged.groups(), 5, "{what}");
+        assert_eq!(u.merged.faces(), m.faces.len(), "{what}");
+        check_all(&u, &what);
+        assert_merged(&u, &what);
+        // Every cut runs along one of the box's edges: both ends share two coordinates that
+        // are 0 or the side.
+        let topo = Topology::new(&u.mesh);
+        let extreme = |x: f64| x.abs() < 1e-9 || (x - side).abs() < 1e-9;
+        for c in &u.net.cuts {
+            let [a, b] = topo.edges[c.edge].v.map(|v| u.mesh.positions[v]);
+            let along = (0..3)
+                .filter(|&i| extreme(a[i]) && (a[i] - b[i]).abs() < 1e-9)
+                .count();
+            assert!(along >= 2, "{what}: cut {a} - {b} crosses a side");
+        }
+        assert_eq!(coplanar_cuts(&u), 0, "{what}");
+    }
+}
+
+/// A torus (radii `big`, `small`) of `n` x `m` planar quads, each split into two coplanar
+/// triangles.
+fn split_torus(n: usize, m: usize, big: f64, small: f64) -> Mesh {
+    let mut pos = Vec::new();
+    for i in 0..n {
+        for j in 0..m {
+            let (t, p) = (
+                std::f64::consts::TAU * i as f64 / n as f64,
+                std::f64::consts::TAU * j as f64 / m as f64,
+            );
+            let r = big + small * p.cos();
+            pos.push(DVec3::new(r * t.cos(), r * t.sin(), small * p.sin()));
+        }
+    }
+    let id = |i: usize, j: usize| (i % n) * m + (j % m);
+    let mut faces = Vec::new();
+    for i in 0..n {
+        for j in 0..m {
+            let q = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+            faces.push(vec![q[0], q[1], q[2]]);
+            faces.push(vec![q[0], q[2], q[3]]);
+        }
+    }
+    Mesh::new(pos, faces)
+}
+
+#[test]
+fn quad_diagonals_of_a_split_torus_are_never_cut() {
+    let m = split_torus(20, 10, 60.0, 20.0);
+    let u = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    assert_eq!(u.mesh.faces.len(), 200, "every triangle pair merged back into its quad");
+    assert!(u.mesh.faces.iter().all(|f| f.len() == 4));
+    assert_eq!(coplanar_cuts(&u), 0);
+    check_all(&u, "torus");
+    assert_merged(&u, "torus");
+}
+
+#[test]
+fn a_flat_open_sheet_is_one_face_without_slits() {
+    // A 24 x 24 grid of triangles in a plane: one face, one piece, no cut inside.
+    let n = 24;
+    let mut pos = Vec::new();
+    for y in 0..=n {
+        for x in 0..=n {
+            pos.push(DVec3::new(x as f64 * 5.0, y as f64 * 5.0, 0.0));
+        }
+    }
+    let id = |x: usize, y: usize| y * (n + 1) + x;
+    let mut faces = Vec::new();
+    for y in 0..n {
+        for x in 0..n {
+            faces.push(vec![id(x, y), id(x + 1, y), id(x + 1, y + 1)]);
+            faces.push(vec![id(x, y), id(x + 1, y + 1), id(x, y + 1)]);
+        }
+    }
+    let u = unfold::unfold(&Mesh::new(pos, faces), &UnfoldOptions::default()).unwrap();
+    assert_eq!(u.net.pieces.len(), 1);
+    assert_eq!(u.mesh.faces.len(), 1);
+    // Only the outline (4 n open edges) is cut; there is nothing to fold.
+    assert_eq!(u.net.cuts.len(), 4 * n);
+    assert!(u.net.folds.is_empty());
+    check_all(&u, "sheet");
+}
+
+fn mesh(name: &str, size: f64) -> Mesh {
+    let m = read_obj(Path::new(&format!("../shared/meshes/{name}.obj"))).unwrap();
+    let (lo, hi) = m.bounds().unwrap();
+    m.scaled(size / (hi - lo).max_element())
+}
+
+/// The shared meshes and their baseline piece counts (SOURCES.md; 66 is the better of 66-68).
+const SHARED: [(&str, usize); 6] = [
+    ("cube", 1),
+    ("icosphere1", 1),
+    ("icosphere2", 1),
+    ("spot_control_mesh", 16),
+    ("fuze", 15),
+    ("spot_quadrangulated", 66),
+];
+
+/// A4's printable area (210 x 297 mm less 5 mm margins).
+const A4_PRINTABLE: (f64, f64) = (200.0, 287.0);
+
+#[test]
+fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
+    // 60 mm models on A4 (the cube's one-piece cross, 180 x 240 mm, fits).
+    let opts = UnfoldOptions {
+        max_piece_mm: Some(A4_PRINTABLE),
+        ..UnfoldOptions::default()
+    };
+    let mut total = 0;
+    for (name, baseline) in SHARED {
+        let u = unfold::unfold(&mesh(name, 60.0), &opts).unwrap();
+        let pieces = u.net.pieces.len();
+        assert!(pieces <= baseline, "{name}: {pieces} pieces (baseline {baseline})");
+        total += pieces;
+        for p in 0..pieces {
+            let hull = convex_hull(&u.net.piece_points(p));
+            assert!(
+                compact::fits(&hull, A4_PRINTABLE.0, A4_PRINTABLE.1),
+                "{name}: piece {p} does not fit A4"
+            );
+        }
+        check_all(&u, name);
+        assert_merged(&u, name);
+        assert!(!u.timed_out, "{name}");
+    }
+    assert!(total <= 100, "{total} pieces in total");
+}
+
+#[test]
+fn pieces_larger_than_the_sheet_are_split_not_allowed() {
+    // A 150 mm cube on A4: no two faces fit side by side (300 x 150 mm > 287 x 200), so every
+    // face is its own piece, and each fits.
+    let u = unfold::unfold(
+        &Mesh::cube(150.0),
+        &UnfoldOptions {
+            max_piece_mm: Some(A4_PRINTABLE),
+            ..UnfoldOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(u.net.pieces.len(), 6);
+    check_all(&u, "150 mm cube on A4");
+    // Without the limit it is one cross.
+    let u = unfold::unfold(&Mesh::cube(150.0), &UnfoldOptions::default()).unwrap();
+    assert_eq!(u.net.pieces.len(), 1);
+}
+
+#[test]
+fn the_search_is_deterministic_whatever_the_threads() {
+    let m = mesh("fuze", 150.0);
+    let a = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    let b = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| unfold::unfold(&m, &UnfoldOptions::default()).unwrap());
+    assert_eq!(a.net.to_json(), b.net.to_json());
+    assert!(!a.timed_out && a.notes.is_empty());
+    // Another seed is another search (and still a checked net).
+    let c = unfold::unfold(
+        &m,
+        &UnfoldOptions {
+            seed: 7,
+            ..UnfoldOptions::default()
+        },
+    )
+    .unwrap();
+    check_all(&c, "fuze seed 7");
+}
