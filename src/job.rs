@@ -38,6 +38,9 @@ pub struct Job {
     /// A weave layout of the tile (absent: the build is about one tile).
     #[serde(default)]
     pub weave: Option<WeaveSection>,
+    /// `[magnets]`: the magnet of a weave build (defaults: 6 x 2 mm, margin 1 mm).
+    #[serde(default)]
+    pub magnets: MagnetsSection,
     /// The folder of the job file (set by [`Job::load`]): relative paths in the job start here.
     #[serde(skip)]
     pub base_dir: Option<PathBuf>,
@@ -70,6 +73,67 @@ pub struct WeaveSection {
     /// Build a design that falls apart anyway.
     #[serde(default)]
     pub allow_falling_apart: bool,
+    /// Write `magnets.json` and mark pockets on the nets (`magnets = false` leaves them out).
+    #[serde(default = "d_true")]
+    pub magnets: bool,
+}
+
+/// `[magnets]`: the magnet discs of a weave build (see docs/magnets.md).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MagnetsSection {
+    /// Disc diameter (mm), 0 < d <= 100.
+    #[serde(default = "d_mag_dia")]
+    pub diameter_mm: f64,
+    /// Disc height (mm), 0 < h <= 50.
+    #[serde(default = "d_mag_h")]
+    pub height_mm: f64,
+    /// Clearance to the shared region's edge and between the two pockets (mm), >= 0.
+    #[serde(default = "d_mag_margin")]
+    pub margin_mm: f64,
+    /// Depth of the magnet's outer face behind the tile face (mm), 0 to 0.25.
+    #[serde(default)]
+    pub recess_mm: f64,
+}
+
+fn d_mag_dia() -> f64 {
+    crate::magnets::DEFAULT_DIAMETER_MM
+}
+fn d_mag_h() -> f64 {
+    crate::magnets::DEFAULT_HEIGHT_MM
+}
+fn d_mag_margin() -> f64 {
+    crate::magnets::DEFAULT_MARGIN_MM
+}
+
+impl Default for MagnetsSection {
+    fn default() -> Self {
+        Self {
+            diameter_mm: d_mag_dia(),
+            height_mm: d_mag_h(),
+            margin_mm: d_mag_margin(),
+            recess_mm: 0.0,
+        }
+    }
+}
+
+impl MagnetsSection {
+    /// The validated magnet spec (errors name the job keys).
+    pub fn spec(&self) -> Result<crate::magnets::MagnetSpec, ParamError> {
+        let s = crate::magnets::MagnetSpec {
+            diameter_mm: self.diameter_mm,
+            height_mm: self.height_mm,
+            margin_mm: self.margin_mm,
+            recess_mm: self.recess_mm,
+        };
+        s.validate([
+            "magnets.diameter_mm",
+            "magnets.height_mm",
+            "magnets.margin_mm",
+            "magnets.recess_mm",
+        ])?;
+        Ok(s)
+    }
 }
 
 fn d_layout() -> String {

@@ -47,6 +47,8 @@ pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
+pub mod magnets;
+pub mod assembly;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

@@ -40,6 +40,22 @@ pub struct WeaveCmd {
     /// Build a design that falls apart (normally refused).
     #[arg(long)]
     pub allow_falling_apart: bool,
+    /// Leave the magnets out (no `magnets.json`).
+    #[arg(long)]
+    pub no_magnets: bool,
+    /// Magnet disc diameter in mm.
+    #[arg(long, default_value_t = wovenfold::magnets::DEFAULT_DIAMETER_MM, allow_negative_numbers = true)]
+    pub magnet_diameter: f64,
+    /// Magnet disc height in mm.
+    #[arg(long, default_value_t = wovenfold::magnets::DEFAULT_HEIGHT_MM, allow_negative_numbers = true)]
+    pub magnet_height: f64,
+    /// Clearance from a pocket to the edge of the shared region, and between the two pockets
+    /// of a pair, in mm.
+    #[arg(long, default_value_t = wovenfold::magnets::DEFAULT_MARGIN_MM, allow_negative_numbers = true)]
+    pub magnet_margin: f64,
+    /// Depth of the magnet's outer face behind the tile face in mm (0 to 0.25: a cover layer).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub magnet_recess: f64,
     #[command(flatten)]
     pub tile: TileArgs,
     /// Output directory (replaced as a whole, like a build's kit folder).
@@ -144,17 +160,53 @@ pub fn run(c: WeaveCmd) -> CliResult {
     let spec =
         WeaveSpec::from_request(&req, "", params.size_mm, &csv_reader).map_err(weave_error)?;
     let tile = Tile::new(&params).map_err(CliError::input)?;
+    let mspec = wovenfold::magnets::MagnetSpec {
+        diameter_mm: c.magnet_diameter,
+        height_mm: c.magnet_height,
+        margin_mm: c.magnet_margin,
+        recess_mm: c.magnet_recess,
+    };
+    if !c.no_magnets {
+        mspec
+            .validate([
+                "--magnet-diameter",
+                "--magnet-height",
+                "--magnet-margin",
+                "--magnet-recess",
+            ])
+            .map_err(CliError::input)?;
+    }
     let w = wovenfold::weave::build(&spec, &tile, &Bars::new()).map_err(weave_error)?;
+    let magnets = if c.no_magnets {
+        None
+    } else {
+        Some(magnet_plan(&w, &mspec)?)
+    };
     let mut out = KitWriter::new(&c.out).force(c.force);
     let mut names = Vec::new();
     for (name, bytes) in placements::files(&w) {
         out.add(&name, bytes);
         names.push(name);
     }
+    if let Some(p) = &magnets {
+        out.add("magnets.json", wovenfold::magnets::json::to_json(p, &w));
+        names.push("magnets.json".into());
+    }
     out.commit().map_err(CliError::write)?;
-    let summary = summary_json(&w, &names, Some(t0.elapsed().as_secs_f64()));
+    let mut summary = summary_json(&w, &names, Some(t0.elapsed().as_secs_f64()));
+    if let Some(p) = &magnets {
+        summary["magnets"] = p.summary_json();
+    }
     super::print::outln(summary)?;
     Ok(0)
+}
+
+/// Places and proves the magnets of a weave; every failure is bad input (exit 2).
+pub fn magnet_plan(
+    w: &Weave,
+    spec: &wovenfold::magnets::MagnetSpec,
+) -> Result<wovenfold::magnets::MagnetPlan, CliError> {
+    wovenfold::magnets::plan(w, spec).map_err(CliError::input)
 }
 
 /// What the `[weave]` section of a build produced.
@@ -187,12 +239,25 @@ pub fn build_job(
     };
     let spec = WeaveSpec::from_request(&section.request(), "weave.", tile.params.size_mm, &read)
         .map_err(weave_error)?;
+    let mspec = if section.magnets {
+        Some(job.magnets.spec().map_err(CliError::input)?)
+    } else {
+        None
+    };
     let bars = Bars::new();
     let w = wovenfold::weave::build(&spec, tile, &bars).map_err(weave_error)?;
+    let magnets = match &mspec {
+        Some(m) => Some(magnet_plan(&w, m)?),
+        None => None,
+    };
     let mut files = Vec::new();
     for (name, bytes) in placements::files(&w) {
         out.add(dir.join(&name), bytes);
         files.push(name);
+    }
+    if let Some(p) = &magnets {
+        out.add(dir.join("magnets.json"), wovenfold::magnets::json::to_json(p, &w));
+        files.push("magnets.json".into());
     }
     let mut bill = placements::bill_json(&w);
     let mut nets_json = serde_json::Value::Null;
@@ -284,6 +349,9 @@ pub fn build_job(
     }
     let mut summary = summary_json(&w, &[], None);
     summary["types"] = bill;
+    if let Some(p) = &magnets {
+        summary["magnets"] = p.summary_json();
+    }
     summary.as_object_mut().expect("an object").remove("files");
     Ok(JobWeave {
         summary,

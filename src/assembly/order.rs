@@ -1,0 +1,268 @@
+//! The buildable assembly order: row by row on slabs and height fields, ring by ring on
+//! cylinders, each tile brought to its place by one straight motion along its sliding
+//! direction.
+//!
+//! The sliding direction of a cell is the direction along which the interface between its two
+//! tiles is a function (tile.md): z on planar slabs and height fields (cells are vertical
+//! prisms over the grid), the radial direction of the cell centre on a cylinder. Every tile
+//! lies inside its cell, and the column (prism, or angular sector) swept from outside the
+//! assembly down to a cell meets no other cell; inside the cell the under tile lies below the
+//! interface and the over tile above it. So a cell's under tile goes in first, then its over
+//! tile, both moving inwards ("down": -z, or towards a cylinder's axis). Each row (ring) is two
+//! steps: its under tiles, then its over tiles.
+//!
+//! [`sweep_check`] tests an order independently of that argument, by sweeping the moving tile
+//! against the tiles already placed.
+
+use crate::mesh::Mesh;
+use crate::weave::{LayoutKind, Weave};
+use glam::{DVec2, DVec3};
+
+/// One tile's motion: it starts `distance_mm` behind its place and moves along `direction`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Move {
+    /// Index into `Weave::tiles`.
+    pub tile: usize,
+    /// Unit direction of the motion (towards the place).
+    pub direction: DVec3,
+    /// Length of the motion (mm): from outside the whole assembly to the place.
+    pub distance_mm: f64,
+}
+
+/// Which tiles of a group a step adds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layer {
+    /// The tiles on the lower (inner) side.
+    Under,
+    /// The tiles on the upper (outer) side.
+    Over,
+}
+
+/// A step of the instructions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// Row (planar, height field) or ring (cylinder: the column of cells at one x).
+    pub group: usize,
+    /// Under or over tiles.
+    pub layer: Layer,
+    /// "row 3, under tiles: slide down (-z)", in words for the instructions.
+    pub label: String,
+    /// The direction in words: "down (-z)" or "towards the axis".
+    pub direction: String,
+    /// The tiles of the step, in order.
+    pub moves: Vec<Move>,
+}
+
+/// The order of a whole layout.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Order {
+    /// "row" or "ring".
+    pub grouping: &'static str,
+    /// The steps, in order.
+    pub steps: Vec<Step>,
+}
+
+impl Order {
+    /// Every move in order.
+    pub fn moves(&self) -> impl Iterator<Item = &Move> {
+        self.steps.iter().flat_map(|s| s.moves.iter())
+    }
+}
+
+/// The sliding direction (unit, inwards: the way the tile moves) of a tile's cell.
+pub fn sliding_direction(w: &Weave, tile: usize) -> DVec3 {
+    let t = &w.tiles[tile];
+    match w.spec.layout {
+        LayoutKind::Cylinder => {
+            let c = t.transform.w_axis.truncate();
+            -DVec3::new(0.0, c.y, c.z).normalize()
+        }
+        _ => DVec3::NEG_Z,
+    }
+}
+
+fn bbox(m: &Mesh) -> (DVec3, DVec3) {
+    m.positions.iter().fold(
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    )
+}
+
+/// The order: rows (rings) in increasing index, in each its under tiles then its over tiles,
+/// cells in increasing column (row) order.
+pub fn order(w: &Weave) -> Order {
+    let ring = w.spec.layout == LayoutKind::Cylinder;
+    let (lo, hi) = w.tiles.iter().fold(
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), t| {
+            let (a, b) = bbox(&t.mesh);
+            (lo.min(a), hi.max(b))
+        },
+    );
+    let reach = (hi - lo).length() + w.cell_mm;
+    let groups = if ring { w.spec.cols } else { w.spec.rows };
+    let mut steps = Vec::new();
+    for g in 0..groups {
+        for layer in [Layer::Under, Layer::Over] {
+            let mut moves = Vec::new();
+            let mut idx: Vec<usize> = (0..w.tiles.len())
+                .filter(|&i| {
+                    let t = &w.tiles[i];
+                    (if ring { t.col } else { t.row }) == g && t.over == (layer == Layer::Over)
+                })
+                .collect();
+            idx.sort_by_key(|&i| {
+                let t = &w.tiles[i];
+                (if ring { t.row } else { t.col }, t.thread)
+            });
+            for i in idx {
+                moves.push(Move {
+                    tile: i,
+                    direction: sliding_direction(w, i),
+                    distance_mm: reach,
+                });
+            }
+            let direction = if ring {
+                "towards the axis".to_string()
+            } else {
+                "down (-z)".to_string()
+            };
+            let which = match layer {
+                Layer::Under => "under",
+                Layer::Over => "over",
+            };
+            let label = format!(
+                "{} {g}, {which} tiles: slide each {direction} into its cell",
+                if ring { "ring" } else { "row" }
+            );
+            steps.push(Step {
+                group: g,
+                layer,
+                label,
+                direction,
+                moves,
+            });
+        }
+    }
+    Order {
+        grouping: if ring { "ring" } else { "row" },
+        steps,
+    }
+}
+
+/// A collision found by the sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Collision {
+    /// The moving tile.
+    pub moving: usize,
+    /// The placed tile it passes through.
+    pub placed: usize,
+    /// A point of the line (in the plane across the motion) where it happens.
+    pub at: DVec2,
+}
+
+/// Overlap of interiors along a line beyond this (mm) is a collision: far above the layouts'
+/// vertex accuracy, far below anything a builder would feel.
+pub const SWEEP_TOL_MM: f64 = 1e-6;
+
+/// Parameters (along `d`) where the line `o + s d` crosses the mesh's faces (fan triangles).
+fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
+    let mut out = Vec::new();
+    for f in &m.faces {
+        let a = m.positions[f[0]];
+        for k in 1..f.len() - 1 {
+            let (b, c) = (m.positions[f[k]], m.positions[f[k + 1]]);
+            let (e1, e2) = (b - a, c - a);
+            let p = d.cross(e2);
+            let det = e1.dot(p);
+            if det.abs() < 1e-14 {
+                continue;
+            }
+            let tv = o - a;
+            let u = tv.dot(p) / det;
+            let q = tv.cross(e1);
+            let v = d.dot(q) / det;
+            if (0.0..=1.0).contains(&u) && v >= 0.0 && u + v <= 1.0 {
+                out.push(e2.dot(q) / det);
+            }
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+/// Checks every move of the order by sweeping: the moving tile travels from `distance_mm`
+/// behind its place to the place; it collides with a placed tile when some line along the
+/// motion meets the placed tile's interior behind a point of the moving tile's interior (the
+/// moving tile passes through it). Lines: a grid of `spacing_mm` over the overlap of the two
+/// tiles' shadows across the motion, plus a line next to every vertex of both (offset by a
+/// generic 1e-4 mm, so no line runs exactly along an edge).
+pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<usize, Collision> {
+    let mut placed: Vec<usize> = Vec::new();
+    let mut lines_tested = 0;
+    for mv in order.moves() {
+        let a = &w.tiles[mv.tile].mesh;
+        let d = mv.direction.normalize();
+        let u = d.any_orthonormal_vector();
+        let v = d.cross(u);
+        let shadow = |m: &Mesh| {
+            m.positions.iter().fold(
+                (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+                |(lo, hi), p| {
+                    let q = DVec2::new(p.dot(u), p.dot(v));
+                    (lo.min(q), hi.max(q))
+                },
+            )
+        };
+        let (alo, ahi) = shadow(a);
+        for &pi in &placed {
+            let b = &w.tiles[pi].mesh;
+            let (blo, bhi) = shadow(b);
+            let (lo, hi) = (alo.max(blo), ahi.min(bhi));
+            if hi.x - lo.x <= SWEEP_TOL_MM || hi.y - lo.y <= SWEEP_TOL_MM {
+                continue;
+            }
+            let mut pts: Vec<DVec2> = Vec::new();
+            let nx = ((hi.x - lo.x) / spacing_mm).ceil() as usize;
+            let ny = ((hi.y - lo.y) / spacing_mm).ceil() as usize;
+            for i in 0..=nx {
+                for j in 0..=ny {
+                    pts.push(DVec2::new(
+                        lo.x + (hi.x - lo.x) * (i as f64 + 0.5) / (nx as f64 + 1.0),
+                        lo.y + (hi.y - lo.y) * (j as f64 + 0.5) / (ny as f64 + 1.0),
+                    ));
+                }
+            }
+            let jitter = DVec2::new(0.7548776662, 0.5698402910) * 1e-4;
+            for p in a.positions.iter().chain(b.positions.iter()) {
+                let q = DVec2::new(p.dot(u), p.dot(v));
+                for s in [1.0, -1.0] {
+                    let q = q + jitter * s;
+                    if q.cmpge(lo).all() && q.cmple(hi).all() {
+                        pts.push(q);
+                    }
+                }
+            }
+            for q in pts {
+                let o = u * q.x + v * q.y;
+                let ca = crossings(a, o, d);
+                let cb = crossings(b, o, d);
+                lines_tested += 1;
+                if ca.len() < 2 || cb.len() < 2 || ca.len() % 2 == 1 || cb.len() % 2 == 1 {
+                    continue;
+                }
+                let a_max = ca[ca.len() - 1];
+                let b_min = cb[0];
+                if b_min < a_max - SWEEP_TOL_MM {
+                    return Err(Collision {
+                        moving: mv.tile,
+                        placed: pi,
+                        at: q,
+                    });
+                }
+            }
+        }
+        placed.push(mv.tile);
+    }
+    Ok(lines_tested)
+}

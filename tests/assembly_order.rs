@@ -1,0 +1,74 @@
+//! The assembly order: every tile once, row by row (ring by ring), under before over, and the
+//! sweep test: each tile, moved along its sliding direction from outside the assembly to its
+//! place, passes through no tile already placed. A wrong order (over tiles first) must fail
+//! the same sweep, so the check can fail.
+
+use wovenfold::assembly::order::{Layer, Order, order, sweep_check};
+use wovenfold::job::Job;
+use wovenfold::weave::layout::WeaveSpec;
+use wovenfold::weave::{NoProgress, Weave, build};
+use wovenfold::Tile;
+
+fn sample(name: &str) -> Weave {
+    let path = format!("samples/{name}");
+    let job = Job::load(std::path::Path::new(&path)).unwrap();
+    let params = job.tile_params().unwrap();
+    let tile = Tile::new(&params).unwrap();
+    let section = job.weave.clone().unwrap();
+    let read = |n: &str| std::fs::read_to_string(job.resolve(n)).map_err(|e| e.to_string());
+    let spec = WeaveSpec::from_request(&section.request(), "weave.", params.size_mm, &read).unwrap();
+    build(&spec, &tile, &NoProgress).unwrap()
+}
+
+const SAMPLES: [&str; 6] = [
+    "plain-slab.toml",
+    "twill-slab.toml",
+    "satin-slab.toml",
+    "cylinder-plain.toml",
+    "cylinder-twill.toml",
+    "height-field-dome.toml",
+];
+
+#[test]
+fn every_tile_once_under_before_over() {
+    for name in SAMPLES {
+        let w = sample(name);
+        let o = order(&w);
+        let mut seen = vec![0; w.tiles.len()];
+        for m in o.moves() {
+            seen[m.tile] += 1;
+        }
+        assert!(seen.iter().all(|&k| k == 1), "{name}");
+        for s in &o.steps {
+            for m in &s.moves {
+                assert_eq!(w.tiles[m.tile].over, s.layer == Layer::Over, "{name}");
+                assert!((m.direction.length() - 1.0).abs() < 1e-12);
+            }
+            assert!(s.label.contains(&s.direction));
+        }
+    }
+}
+
+#[test]
+fn sweep_every_sample_order_passes_through_no_placed_tile() {
+    for name in SAMPLES {
+        let w = sample(name);
+        let o = order(&w);
+        let lines = sweep_check(&w, &o, 1.0)
+            .unwrap_or_else(|c| panic!("{name}: {} passes through {}", w.tiles[c.moving].object(), w.tiles[c.placed].object()));
+        assert!(lines > 100 * w.tiles.len() / 2, "{name}: only {lines} lines swept");
+        eprintln!("{name}: {} moves, {lines} lines swept", w.tiles.len());
+    }
+}
+
+#[test]
+fn sweep_catches_over_tiles_placed_first() {
+    for name in ["plain-slab.toml", "cylinder-twill.toml", "height-field-dome.toml"] {
+        let w = sample(name);
+        let mut o: Order = order(&w);
+        for pair in o.steps.chunks_mut(2) {
+            pair.swap(0, 1);
+        }
+        assert!(sweep_check(&w, &o, 1.0).is_err(), "{name}: a wrong order passed");
+    }
+}
