@@ -357,7 +357,7 @@ pub fn split_to_fit(net: &mut Net, fits: &dyn Fn(&Piece) -> bool) -> SplitReport
         // Look at this piece again (its smaller self may still not fit); the new piece is last.
     }
     if !report.seams.is_empty() {
-        super::arrange(net);
+        super::arrange(net, None);
     }
     report
 }
