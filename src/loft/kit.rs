@@ -458,6 +458,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
                 colours: &colours,
                 stroke_mm: profile.stroke_mm,
                 legend: !profile.print,
+                footer: true,
             },
         )
     });
