@@ -171,6 +171,24 @@ fn cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
     d1 * d2 <= 0.0 && d3 * d4 <= 0.0
 }
 
+/// Euclidean distance between two convex quadrilaterals (0 when they overlap).
+fn box_distance(p: &[DVec2; 4], q: &[DVec2; 4]) -> f64 {
+    let overlap = q.iter().any(|c| inside(*c, p))
+        || p.iter().any(|c| inside(*c, q))
+        || (0..4).any(|k| (0..4).any(|j| cross(p[k], p[(k + 1) % 4], q[j], q[(j + 1) % 4])));
+    if overlap {
+        return 0.0;
+    }
+    let mut d = f64::INFINITY;
+    for i in 0..4 {
+        for k in 0..4 {
+            d = d.min(seg_dist(q[k], p[i], p[(i + 1) % 4]));
+            d = d.min(seg_dist(p[k], q[i], q[(i + 1) % 4]));
+        }
+    }
+    d
+}
+
 /// The placement of a part: sheet = R * (x, -y) + t.
 #[derive(Debug, Clone, Copy)]
 struct Pose {
@@ -325,22 +343,15 @@ fn check_sheets(dir: &Path, nets: &BTreeMap<String, Net>) -> usize {
                         || (0..4).any(|k| cross(*a, *b, bx[k], bx[(k + 1) % 4]));
                     assert!(!hit, "{gid}: number {:?} touches a fold line", t.text);
                 }
-                // One character height from every other number.
+                // One character height from every other number (Euclidean box distance).
                 for u in &numbers[i + 1..] {
                     let gap = CAP * t.size.max(u.size);
-                    let grown = t.glyph_box(gap - 1e-3);
-                    let ub = u.glyph_box(0.0);
-                    let overlap = ub.iter().any(|p| inside(*p, &grown))
-                        || grown.iter().any(|p| inside(*p, &ub))
-                        || (0..4).any(|k| {
-                            (0..4).any(|j| {
-                                cross(grown[k], grown[(k + 1) % 4], ub[j], ub[(j + 1) % 4])
-                            })
-                        });
+                    let d = box_distance(&t.glyph_box(0.0), &u.glyph_box(0.0));
                     assert!(
-                        !overlap,
-                        "{gid}: {:?} and {:?} closer than a character height",
-                        t.text, u.text
+                        d >= gap - 2e-3,
+                        "{gid}: {:?} and {:?} are {d:.2} mm apart, less than a character height",
+                        t.text,
+                        u.text
                     );
                 }
                 // Map the number back onto the net: the seam with this text, the side it is on.

@@ -79,6 +79,7 @@ pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
             "shrunk": u.tabs.shrunk,
             "missing": u.tabs.missing,
             "too_short": u.tabs.short,
+            "open_edges": u.tabs.open,
         },
     });
     if let Some(s) = seconds {

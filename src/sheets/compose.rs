@@ -314,6 +314,7 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
     // Geometry per (net, piece), shared by the copies.
     let mut ids: Vec<String> = Vec::new();
     let mut geoms: Vec<Vec<PieceGeom>> = Vec::new();
+    let mut label_notes: Vec<String> = Vec::new();
     for (tile, net, copies) in &input.nets {
         let id = id_form(tile);
         if ids.contains(&id) {
@@ -359,6 +360,14 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
                 .filter_map(|(p, l)| l.map(|l| (p, l.glyph_box)))
                 .collect();
             let labels = place_labels(net, seam_labels(net), o.label_mm, o.labels, &reserved);
+            if labels.crowded > 0 {
+                label_notes.push(format!(
+                    "tile {tile:?}: {} edge-match number(s) found no free room of {} mm and are \
+                     printed at the middle of their seam",
+                    labels.crowded,
+                    fmt_mm(MIN_LABEL_MM)
+                ));
+            }
             (0..pieces)
                 .map(|p| piece_geom(net, p, kerf_mm, tile, &labels.labels, part_labels[p]))
                 .collect::<Result<_, _>>()?
@@ -403,7 +412,7 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
     if jobs.is_empty() {
         return Err(ComposeError::Nothing);
     }
-    let mut notes = Vec::new();
+    let mut notes = label_notes;
     for ((tile, _, copies), g) in input.nets.iter().zip(&geoms) {
         for (p, geom) in g.iter().enumerate().filter(|_| *copies > 0) {
             notes.extend(small_feature_notes(tile, p, geom, kerf_mm));

@@ -268,13 +268,38 @@ impl Taken {
         text: &str,
         size: f64,
     ) -> bool {
+        let me = glyph_box(c, along, up, text, size, 0.0);
         self.boxes.iter().all(|(p, other, s)| {
-            *p != piece || {
-                let gap = CAP_HEIGHT_EM * size.max(*s);
-                !boxes_overlap(&glyph_box(c, along, up, text, size, gap), other)
-            }
+            *p != piece || box_distance(&me, other) >= CAP_HEIGHT_EM * size.max(*s)
         })
     }
+}
+
+fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let d = b - a;
+    let t = if d.length_squared() > 0.0 {
+        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    p.distance(a + d * t)
+}
+
+/// The Euclidean distance between two convex quadrilaterals (0 when they overlap).
+pub fn box_distance(p: &[DVec2; 4], q: &[DVec2; 4]) -> f64 {
+    if boxes_overlap(p, q) {
+        return 0.0;
+    }
+    let mut d = f64::INFINITY;
+    for i in 0..4 {
+        let (a, b) = (p[i], p[(i + 1) % 4]);
+        let (c, e) = (q[i], q[(i + 1) % 4]);
+        for k in 0..4 {
+            d = d.min(point_segment_distance(q[k], a, b));
+            d = d.min(point_segment_distance(p[k], c, e));
+        }
+    }
+    d
 }
 
 /// A label standing on edge `a -> b` at `at`, on the face side (`inward` true) or the tab side.
@@ -501,8 +526,7 @@ mod tests {
             assert!(quad_inside(&a.glyph_box(), poly), "{a:?}");
             for b in &p.labels[i + 1..] {
                 let gap = CAP_HEIGHT_EM * a.size_mm.max(b.size_mm);
-                let grown = glyph_box(a.centre, a.along, a.up, &a.text, a.size_mm, gap);
-                assert!(!boxes_overlap(&grown, &b.glyph_box()), "{a:?} {b:?}");
+                assert!(box_distance(&a.glyph_box(), &b.glyph_box()) >= gap, "{a:?} {b:?}");
             }
         }
         assert!(p.labels.iter().all(|q| q.size_mm >= MIN_LABEL_MM));
