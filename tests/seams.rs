@@ -173,9 +173,14 @@ fn cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
 
 /// Euclidean distance between two convex quadrilaterals (0 when they overlap).
 fn box_distance(p: &[DVec2; 4], q: &[DVec2; 4]) -> f64 {
+    // Proper crossings only: touching or collinear edges have distance 0 below anyway.
+    let strict = |a: DVec2, b: DVec2, c: DVec2, d: DVec2| {
+        let o = |p: DVec2, q: DVec2, r: DVec2| (q - p).perp_dot(r - p);
+        o(a, b, c) * o(a, b, d) < 0.0 && o(c, d, a) * o(c, d, b) < 0.0
+    };
     let overlap = q.iter().any(|c| inside(*c, p))
         || p.iter().any(|c| inside(*c, q))
-        || (0..4).any(|k| (0..4).any(|j| cross(p[k], p[(k + 1) % 4], q[j], q[(j + 1) % 4])));
+        || (0..4).any(|k| (0..4).any(|j| strict(p[k], p[(k + 1) % 4], q[j], q[(j + 1) % 4])));
     if overlap {
         return 0.0;
     }
@@ -197,9 +202,6 @@ struct Pose {
 }
 
 impl Pose {
-    fn to_sheet(&self, p: DVec2) -> DVec2 {
-        self.rot.rotate(DVec2::new(p.x, -p.y)) + self.t
-    }
     fn to_net(&self, q: DVec2) -> DVec2 {
         let r = DVec2::new(self.rot.x, -self.rot.y).rotate(q - self.t);
         DVec2::new(r.x, -r.y)

@@ -21,7 +21,7 @@ const BOX_TOL_PT: f64 = 0.01;
 fn colours(op: Operation) -> [u8; 3] {
     match op {
         Operation::OuterCut | Operation::InnerCut => [0, 0, 0],
-        Operation::FoldMountain => [200, 0, 0],
+        Operation::FoldMountain | Operation::TabHinge => [200, 0, 0],
         Operation::FoldValley => [0, 0, 200],
         Operation::TabFill => [225, 225, 225],
         Operation::Etch => [0, 120, 0],

@@ -526,7 +526,10 @@ mod tests {
             assert!(quad_inside(&a.glyph_box(), poly), "{a:?}");
             for b in &p.labels[i + 1..] {
                 let gap = CAP_HEIGHT_EM * a.size_mm.max(b.size_mm);
-                assert!(box_distance(&a.glyph_box(), &b.glyph_box()) >= gap, "{a:?} {b:?}");
+                assert!(
+                    box_distance(&a.glyph_box(), &b.glyph_box()) >= gap,
+                    "{a:?} {b:?}"
+                );
             }
         }
         assert!(p.labels.iter().all(|q| q.size_mm >= MIN_LABEL_MM));
