@@ -66,9 +66,34 @@ fn field_of(n: &Net) -> String {
 
 #[test]
 fn a_good_net_passes_and_round_trips() {
-    let n = net();
+    let mut n = net();
     validate(&n).unwrap();
+    // Read without seams (a net written before they existed): numbered on reading.
+    let read = Net::from_json(&n.to_json()).unwrap();
+    n.number_seams();
+    assert_eq!(read, n);
+    assert_eq!(n.seams.len(), 1);
     assert_eq!(Net::from_json(&n.to_json()).unwrap(), n);
+}
+
+#[test]
+fn seams_are_checked() {
+    type Edit = fn(&mut Net);
+    let cases: Vec<(Edit, &str)> = vec![
+        (|n| n.seams[0].number = 2, "seams[0].number"),
+        (|n| n.seams[0].text = "7".into(), "seams[0].text"),
+        (|n| n.seams[0].sides[1] = vec![], "seams[0].sides"),
+        (|n| n.seams[0].sides[1] = vec![9], "seams[0].sides[1][0]"),
+        (|n| n.seams[0].sides[1] = vec![0], "seams[0].sides[1][0]"),
+        (|n| n.cuts[1].label = 3, "seams[0].sides[1][0]"),
+        (|n| n.seams[0].edges = vec![1], "seams[0].sides[0][0]"),
+    ];
+    for (edit, field) in cases {
+        let mut n = net();
+        n.number_seams();
+        edit(&mut n);
+        assert_eq!(field_of(&n), field);
+    }
 }
 
 #[test]

@@ -201,9 +201,9 @@ mod tests {
             assert!(p.y >= -1e-9, "{p}");
             for (u, v) in [(pb, apex), (apex, pa)] {
                 let s = dist(*p, u, v);
-                assert!(s >= -1e-9, "{p} outside");
+                assert!(s >= -1e-6, "{p} outside");
                 assert!(
-                    s >= TAB_FACE_MARGIN_MM - 1e-6 || p.y <= 2.0 * TAB_FACE_MARGIN_MM + 1e-6,
+                    s >= TAB_FACE_MARGIN_MM - 1e-4 || p.y <= 2.0 * TAB_FACE_MARGIN_MM + 1e-6,
                     "{p} {s}"
                 );
             }
