@@ -318,7 +318,7 @@ fn bad_input_does_not_panic() {
     );
 }
 
-/// Two copies of the default tile's net nested on A4 (above the footer band), drawn like a
+/// The default tile's net nested on A4 (above the footer band, first page), drawn like a
 /// print sheet: outlines, light tabs, dashed folds, edge numbers.
 fn example_sheet() -> Drawing {
     let tile = Tile::new(&TileParams::default()).expect("tile");
@@ -413,17 +413,16 @@ fn example_sheet() -> Drawing {
 }
 
 #[test]
-fn example_sheet_holds_two_nets() {
+fn example_sheet_stays_above_the_footer() {
     let d = example_sheet();
     let outlines = d
         .paths
         .iter()
         .filter(|p| p.op == Operation::OuterCut)
         .count();
-    assert_eq!(
-        outlines, 2,
-        "two default nets fit on one A4 page above the footer"
-    );
+    // The writer's furniture takes the bottom margin and the footer band (20 mm): one
+    // 266.8 mm net fits above it, the second goes to another page.
+    assert_eq!(outlines, 1, "one default net on the first A4 page above the footer");
     for p in &d.paths {
         assert!(
             p.points

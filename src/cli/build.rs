@@ -70,12 +70,10 @@ pub fn run(c: BuildCmd) -> CliResult {
         let meshes = tile.part_mm(part);
         for fmt in &job.output.formats {
             let name = format!("{}.{fmt}", part.name());
-            let bytes = encode_mesh(
-                std::path::Path::new(&name),
-                &meshes,
-                &mesh_header(&tile, part),
-            )?;
-            add(&mut out, name, bytes);
+            for (path, objects) in super::tile::mesh_files(std::path::Path::new(&name), &meshes) {
+                let bytes = encode_mesh(&path, &objects, &mesh_header(&tile, part))?;
+                add(&mut out, path.display().to_string(), bytes);
+            }
         }
         parts_json.push(stats_json(&tile, part, &meshes));
     }

@@ -60,6 +60,32 @@ pub fn mesh_header(tile: &Tile, part: Part) -> String {
     )
 }
 
+/// The files a part is written to: one file, except STL of a part with several solids (the
+/// cell), which gets one file per solid (`cell-warp.stl`, `cell-weft.stl` beside `cell.stl`):
+/// STL has no objects, and importers merge the two touching solids of one file into one
+/// non-manifold mesh.
+pub fn mesh_files<'a>(
+    path: &std::path::Path,
+    objects: &'a [(&'a str, Mesh)],
+) -> Vec<(PathBuf, Vec<(&'a str, Mesh)>)> {
+    if extension(path) != "stl" || objects.len() < 2 {
+        return vec![(path.to_path_buf(), objects.to_vec())];
+    }
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    objects
+        .iter()
+        .map(|(n, m)| {
+            (
+                path.with_file_name(format!("{stem}-{n}.stl")),
+                vec![(*n, m.clone())],
+            )
+        })
+        .collect()
+}
+
 /// Encodes meshes as OBJ or STL by the path's extension.
 pub fn encode_mesh(
     path: &std::path::Path,
@@ -92,8 +118,10 @@ pub fn run(c: TileCmd) -> CliResult {
     let tile = Tile::new(&params).map_err(CliError::input)?;
     let meshes = tile.part_mm(part);
     if let Some(out) = &c.output {
-        let bytes = encode_mesh(out, &meshes, &mesh_header(&tile, part))?;
-        write_atomic(out, &bytes).map_err(CliError::write)?;
+        for (path, objects) in mesh_files(out, &meshes) {
+            let bytes = encode_mesh(&path, &objects, &mesh_header(&tile, part))?;
+            write_atomic(&path, &bytes).map_err(CliError::write)?;
+        }
     }
     if c.stats {
         outln(stats_json(&tile, part, &meshes))?;

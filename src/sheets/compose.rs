@@ -156,8 +156,12 @@ pub struct ComposeReport {
 /// Drawings and report.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Composition {
-    /// One drawing per sheet.
+    /// One drawing per sheet (a printed sheet without room for its legend is followed by a
+    /// page holding it).
     pub drawings: Vec<Drawing>,
+    /// The nets as drawn, in input order: the input's, or split to fit the sheet (see
+    /// [`ComposeReport::notes`]); part piece numbers refer to these.
+    pub nets: Vec<Net>,
     /// The report.
     pub report: ComposeReport,
 }
@@ -623,18 +627,26 @@ fn layout(
     let mut furniture_pages = Vec::new();
     for (k, d) in drawings.iter_mut().enumerate() {
         let b = footer::block(&bar_label, &lines_for(k, sheets), legend, usable.x);
+        let obstacles: Vec<Vec<DVec2>> = d
+            .paths
+            .iter()
+            .filter(|p| p.op == Operation::OuterCut)
+            .map(|p| p.points.clone())
+            .collect();
+        let (lo, hi) = (
+            DVec2::splat(m),
+            DVec2::new(s.width_mm - m, s.height_mm - m),
+        );
         let spot = if in_band {
             Some((DVec2::new(m, s.height_mm - m - b.h), false))
         } else {
-            let obstacles: Vec<Vec<DVec2>> = d
-                .paths
-                .iter()
-                .filter(|p| p.op == Operation::OuterCut)
-                .map(|p| p.points.clone())
-                .collect();
-            let lo = DVec2::splat(m);
-            let hi = DVec2::new(s.width_mm - m, s.height_mm - m);
             footer::find_spot(b.w, b.h, lo, hi, &obstacles, input.options.spacing_mm)
+        };
+        // No room for the block whole: its pieces (bar, legend, lines) in separate spots.
+        let scattered = || {
+            let lines = lines_for(k, sheets);
+            let gap = input.options.spacing_mm;
+            footer::scatter(&bar_label, &lines, legend, lo, hi, &obstacles, gap)
         };
         match spot {
             Some((origin, turned)) => {
@@ -642,11 +654,17 @@ fn layout(
                 d.paths.extend(p);
                 d.texts.extend(t);
             }
-            None if prof.print => furniture_pages.push((k, b)),
-            None => notes.push(format!(
-                "sheet {}: no free room for the reference bar and parameters",
-                k + 1
-            )),
+            None => match scattered() {
+                Some((p, t)) => {
+                    d.paths.extend(p);
+                    d.texts.extend(t);
+                }
+                None if prof.print => furniture_pages.push((k, b)),
+                None => notes.push(format!(
+                    "sheet {}: no free room for the reference bar and parameters",
+                    k + 1
+                )),
+            },
         }
     }
     // A printed sheet without room for its block gets a page of its own for it, right after.
@@ -681,6 +699,7 @@ fn layout(
     let sheet_area = s.width_mm * s.height_mm;
     Ok(Composition {
         drawings,
+        nets: input.nets.iter().map(|(_, n, _)| n.clone()).collect(),
         report: ComposeReport {
             sheets,
             utilisation: area.iter().map(|a| a / sheet_area).collect(),

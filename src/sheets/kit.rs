@@ -47,6 +47,8 @@ pub struct SheetFiles {
     pub pdf: Option<Vec<u8>>,
     /// What composition did.
     pub report: ComposeReport,
+    /// The nets as drawn (split where a piece did not fit the sheet), in request order.
+    pub nets: Vec<Net>,
     /// The names actually used: material, sheet, profile.
     pub used: [String; 3],
 }
@@ -139,6 +141,7 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
         svgs,
         backs,
         pdf,
+        nets: comp.nets.clone(),
         report: comp.report,
         used: [material.name, sheet.name, profile.name],
     })

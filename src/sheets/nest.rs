@@ -52,7 +52,7 @@ const MAX_CELLS: f64 = 8.0 * 1024.0 * 1024.0;
 const SLIDE_CANDIDATES: usize = 3;
 /// Jobs of at most this many parts that need more sheets than their area get a second pass
 /// with [`FINE_ANGLES`] rotations.
-pub const FINE_MAX_PARTS: usize = 8;
+pub const FINE_MAX_PARTS: usize = 4;
 /// Even rotation steps of the fine pass (1 degree).
 pub const FINE_ANGLES: usize = 360;
 

@@ -105,7 +105,7 @@ pub fn type_obj(w: &Weave, k: usize) -> String {
     if let Some(m) = &t.mirror_of {
         let _ = write!(head, "; mirror image of type {m}");
     }
-    obj::write_obj(&[(&format!("type-{}", t.label), &t.mesh as &Mesh)], &head)
+    obj::write_obj_convex(&[(&format!("type-{}", t.label), &t.mesh as &Mesh)], &head)
 }
 
 /// The `pattern` object shared by placements.json and the summaries.

@@ -87,7 +87,16 @@ fn legend(y: f64, valley: LineStyle, mountain: LineStyle) -> (Vec<PathItem>, Vec
     // or fold layer holds anything but parts.
     for (label, style, tab) in items {
         if tab {
-            let r = rect(x, mid - 1.5, x + LEGEND_SAMPLE_MM, mid + 1.5);
+            // Drawn like a tab on the page: shaded trapezoid, cut on three sides, its base
+            // the hinge (folded like a mountain).
+            let (top, bot) = (mid - 1.5, mid + 1.5);
+            let base = [DVec2::new(x, bot), DVec2::new(x + LEGEND_SAMPLE_MM, bot)];
+            let r = vec![
+                base[0],
+                base[1],
+                DVec2::new(x + LEGEND_SAMPLE_MM - 3.0, top),
+                DVec2::new(x + 3.0, top),
+            ];
             paths.push(path(
                 r.clone(),
                 true,
@@ -96,10 +105,17 @@ fn legend(y: f64, valley: LineStyle, mountain: LineStyle) -> (Vec<PathItem>, Vec
                 Operation::TabFill,
             ));
             paths.push(path(
-                r,
-                true,
+                vec![r[1], r[2], r[3], r[0]],
+                false,
                 false,
                 LineStyle::Solid,
+                Operation::Annotation,
+            ));
+            paths.push(path(
+                base.to_vec(),
+                false,
+                false,
+                mountain,
                 Operation::Annotation,
             ));
         } else {
@@ -189,6 +205,131 @@ pub fn block(
     };
     w = w.max(lx + lines_w);
     Block { w, h, paths, texts }
+}
+
+/// The legend as a column (one entry per row), for a narrow free spot.
+fn legend_column(valley: LineStyle, mountain: LineStyle) -> Block {
+    let (mut paths, mut texts, mut w) = (Vec::new(), Vec::new(), 0.0f64);
+    let (row_p, row_t, _) = legend(0.0, valley, mountain);
+    // The row's entries are (sample paths, label) in order; stack them.
+    let mut entry = 0;
+    let mut k = 0;
+    while k < row_p.len() {
+        let x0 = row_p[k].points[0].x;
+        let n = if row_p[k].op == Operation::TabFill { 3 } else { 1 };
+        let dy = entry as f64 * LEGEND_ROW_MM;
+        for p in &row_p[k..k + n] {
+            paths.push(PathItem {
+                points: p.points.iter().map(|q| DVec2::new(q.x - x0, q.y + dy)).collect(),
+                ..p.clone()
+            });
+        }
+        let t = &row_t[entry];
+        let pos = DVec2::new(t.pos.x - x0, t.pos.y + dy);
+        w = w.max(pos.x + text_width(&t.text, t.size_mm));
+        texts.push(TextItem { pos, ..t.clone() });
+        k += n;
+        entry += 1;
+    }
+    Block {
+        w,
+        h: entry as f64 * LEGEND_ROW_MM,
+        paths,
+        texts,
+    }
+}
+
+/// Text lines wrapped at spaces to at most `max_w` mm (a word longer than that stays whole).
+fn lines_block(lines: &[String], max_w: f64) -> Block {
+    // Phrases never broken over two lines.
+    const WHOLE: [&str; 2] = ["print at 100 %", "/ actual size"];
+    let mut out: Vec<String> = Vec::new();
+    for l in lines {
+        let mut cur = String::new();
+        let mut l = l.clone();
+        for w in WHOLE {
+            l = l.replace(w, &w.replace(' ', "\u{1}"));
+        }
+        for word in l.split(' ').map(|w| w.replace('\u{1}', " ")) {
+            let word = word.as_str();
+            let cand = if cur.is_empty() {
+                word.to_string()
+            } else {
+                format!("{cur} {word}")
+            };
+            if !cur.is_empty() && text_width(&cand, NOTE_TEXT_MM) > max_w {
+                out.push(std::mem::replace(&mut cur, format!("  {word}")));
+            } else {
+                cur = cand;
+            }
+        }
+        out.push(cur);
+    }
+    let texts: Vec<TextItem> = out
+        .iter()
+        .enumerate()
+        .map(|(k, l)| {
+            let pos = DVec2::new(0.0, CAP_HEIGHT_EM * NOTE_TEXT_MM + k as f64 * NOTE_LINE_MM);
+            text(pos, NOTE_TEXT_MM, Anchor::Start, l)
+        })
+        .collect();
+    let w = out
+        .iter()
+        .map(|l| text_width(l, NOTE_TEXT_MM))
+        .fold(0.0, f64::max);
+    Block {
+        w,
+        h: out.len() as f64 * NOTE_LINE_MM,
+        paths: Vec::new(),
+        texts,
+    }
+}
+
+/// The block in pieces, for a sheet whose parts leave no room for it whole: the bar with its
+/// label, the legend (a row, else a column) and the text lines (wrapped narrower and
+/// narrower), each in its own free spot ([`find_spot`], placed pieces become obstacles).
+/// `None` when some piece finds no room.
+#[allow(clippy::too_many_arguments)]
+pub fn scatter(
+    bar_label: &str,
+    lines: &[String],
+    legend_styles: Option<(LineStyle, LineStyle)>,
+    lo: DVec2,
+    hi: DVec2,
+    obstacles: &[Vec<DVec2>],
+    clearance: f64,
+) -> Option<(Vec<PathItem>, Vec<TextItem>)> {
+    let mut obstacles = obstacles.to_vec();
+    let (mut paths, mut texts) = (Vec::new(), Vec::new());
+    let mut groups: Vec<Vec<Block>> = vec![vec![block(bar_label, &[], None, hi.x - lo.x)]];
+    if let Some((valley, mountain)) = legend_styles {
+        let (p, t, w) = legend(0.0, valley, mountain);
+        let row = Block {
+            w,
+            h: LEGEND_ROW_MM,
+            paths: p,
+            texts: t,
+        };
+        groups.push(vec![row, legend_column(valley, mountain)]);
+    }
+    groups.push(
+        [1000.0, 90.0, 70.0, 55.0, 45.0, 35.0]
+            .iter()
+            .map(|&w| lines_block(lines, w))
+            .collect(),
+    );
+    for group in groups {
+        let (b, (origin, turned)) = group
+            .iter()
+            .find_map(|b| find_spot(b.w, b.h, lo, hi, &obstacles, clearance).map(|s| (b, s)))?;
+        let (p, t) = place(b, origin, turned);
+        let (bw, bh) = if turned { (b.h, b.w) } else { (b.w, b.h) };
+        let top = if turned { origin - DVec2::new(0.0, bh) } else { origin };
+        obstacles.push(rect(top.x, top.y, top.x + bw, top.y + bh));
+        paths.extend(p);
+        texts.extend(t);
+    }
+    Some((paths, texts))
 }
 
 /// Places the block with its frame's origin at `origin`; `turned` rotates it a quarter turn
