@@ -366,5 +366,8 @@ fn valleys_can_be_scored_from_the_back() {
         plain.to_str().unwrap(),
     ]);
     let whole = std::fs::read_to_string(plain.join("sheet-01.svg")).unwrap();
-    assert_eq!(count(&front) + count(&back), count(&whole));
+    // Plus the registration marks: 3 holes on the back, 3 rings with 2 cross hairs each on
+    // the front.
+    assert_eq!(count(&front) + count(&back), count(&whole) + 3 + 3 * 3);
+    assert!(back.contains("run this file FIRST") && front.contains("STEP 2 of 2"));
 }

@@ -12,8 +12,10 @@ use wovenfold::unfold::{UnfoldOptions, unfold};
 use wovenfold::{Tile, TileParams};
 
 fn net(size_mm: f64) -> Net {
-    let mut p = TileParams::default();
-    p.size_mm = size_mm;
+    let p = TileParams {
+        size_mm,
+        ..TileParams::default()
+    };
     let tile = Tile::new(&p).expect("tile");
     unfold(&tile.scaled(), &UnfoldOptions::default())
         .expect("unfold")
@@ -72,7 +74,10 @@ fn assert_print_ready(files: &SheetFiles) {
         {
             fonts += 1;
             assert_eq!(dict.get(b"Subtype").unwrap().as_name().unwrap(), b"Type1");
-            assert_eq!(dict.get(b"BaseFont").unwrap().as_name().unwrap(), b"Helvetica");
+            assert_eq!(
+                dict.get(b"BaseFont").unwrap().as_name().unwrap(),
+                b"Helvetica"
+            );
         }
     }
     assert_eq!(fonts, 1);
@@ -98,7 +103,10 @@ fn the_pdf_of_a_laser_job_is_drawn_for_print() {
             .filter(|op| op.operator == "w")
             .map(|op| op.operands[0].as_float().unwrap())
             .collect();
-        assert!(widths.iter().all(|w| (w - 0.2 * 72.0 / 25.4).abs() < 1e-3), "{widths:?}");
+        assert!(
+            widths.iter().all(|w| (w - 0.2 * 72.0 / 25.4).abs() < 1e-3),
+            "{widths:?}"
+        );
         for op in content.operations.iter().filter(|op| op.operator == "RG") {
             let c: Vec<f32> = op.operands.iter().map(|o| o.as_float().unwrap()).collect();
             assert_eq!(c, vec![0.0, 0.0, 0.0], "stroke colour");
@@ -155,13 +163,15 @@ fn a_split_net_has_every_part_inside_the_margins() {
     // coordinate of the outer-cut layer is inside [10, 200] x [10, 287].
     for svg in &files.svgs {
         let start = svg.find("id=\"outer-cut\"").expect("outer cut layer");
-        let end = svg[start..].find("</g>\n</g>").map_or(svg.len(), |e| start + e);
+        let end = svg[start..]
+            .find("</g>\n</g>")
+            .map_or(svg.len(), |e| start + e);
         let layer = &svg[start..end];
         let mut nums = Vec::new();
         for d in layer.split(" d=\"").skip(1) {
             let d = &d[..d.find('"').unwrap()];
             nums.extend(
-                d.split(|c: char| c == ' ' || c == 'M' || c == 'L' || c == 'Z')
+                d.split([' ', 'M', 'L', 'Z'])
                     .filter(|s| !s.is_empty())
                     .map(|s| s.parse::<f64>().unwrap()),
             );
@@ -185,7 +195,12 @@ fn the_default_kit_is_one_a4_sheet() {
         .arg(dir.path())
         .output()
         .expect("run");
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["sheets"]["sheets"], 1, "{}", summary["sheets"]);
@@ -198,6 +213,9 @@ fn the_default_kit_is_one_a4_sheet() {
     assert!(!Path::new(&dir.path().join("cell.stl")).exists());
     let pdf = std::fs::read(dir.path().join("sheets.pdf")).unwrap();
     for t in page_texts(&pdf) {
-        assert!(t.contains("print at 100 %") && t.contains("100 mm"), "{t:?}");
+        assert!(
+            t.contains("print at 100 %") && t.contains("100 mm"),
+            "{t:?}"
+        );
     }
 }

@@ -422,7 +422,10 @@ fn example_sheet_stays_above_the_footer() {
         .count();
     // The writer's furniture takes the bottom margin and the footer band (20 mm): one
     // 266.8 mm net fits above it, the second goes to another page.
-    assert_eq!(outlines, 1, "one default net on the first A4 page above the footer");
+    assert_eq!(
+        outlines, 1,
+        "one default net on the first A4 page above the footer"
+    );
     for p in &d.paths {
         assert!(
             p.points

@@ -520,7 +520,8 @@ mod tests {
             .map(|f| {
                 (1..f.len() - 1)
                     .map(|i| {
-                        let (a, b, c) = (m.positions[f[0]], m.positions[f[i]], m.positions[f[i + 1]]);
+                        let (a, b, c) =
+                            (m.positions[f[0]], m.positions[f[i]], m.positions[f[i + 1]]);
                         0.5 * (b - a).cross(c - a).length()
                     })
                     .sum::<f64>()

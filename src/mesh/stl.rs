@@ -297,10 +297,10 @@ pub fn convex_pieces(points: &[DVec3]) -> Vec<Vec<usize>> {
     for (t, tri) in tris.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            if let Some(&u) = edge_tri.get(&(b, a)) {
-                if t < u {
-                    diagonals.push((t, u, a, b));
-                }
+            if let Some(&u) = edge_tri.get(&(b, a))
+                && t < u
+            {
+                diagonals.push((t, u, a, b));
             }
         }
     }

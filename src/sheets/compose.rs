@@ -633,10 +633,7 @@ fn layout(
             .filter(|p| p.op == Operation::OuterCut)
             .map(|p| p.points.clone())
             .collect();
-        let (lo, hi) = (
-            DVec2::splat(m),
-            DVec2::new(s.width_mm - m, s.height_mm - m),
-        );
+        let (lo, hi) = (DVec2::splat(m), DVec2::new(s.width_mm - m, s.height_mm - m));
         let spot = if in_band {
             Some((DVec2::new(m, s.height_mm - m - b.h), false))
         } else {

@@ -183,19 +183,47 @@ fn circle(op: Operation, centre: DVec2, d: f64) -> PathItem {
     PathItem::sheet(op, pts, true, false, LineStyle::Solid)
 }
 
-/// Instruction lines placed in a free spot of the usable area of `d` (upright), else at the
-/// top margin.
+/// Lines wrapped at spaces to at most `max_w` mm at the steps' font size.
+fn wrap(lines: &[String], max_w: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    for l in lines {
+        let mut cur = String::new();
+        for word in l.split(' ') {
+            let cand = if cur.is_empty() {
+                word.to_string()
+            } else {
+                format!("{cur} {word}")
+            };
+            if !cur.is_empty() && pdf::text_width_mm(&cand, STEP_TEXT_MM) > max_w {
+                out.push(std::mem::replace(&mut cur, word.to_string()));
+            } else {
+                cur = cand;
+            }
+        }
+        out.push(cur);
+    }
+    out
+}
+
+/// Instruction lines placed in a free spot of the usable area of `d` (upright, wrapped
+/// narrower until they fit), else at the top margin.
 fn place_steps(d: &mut Drawing, lines: &[String], margin_mm: f64) {
-    let w = lines
-        .iter()
-        .map(|l| pdf::text_width_mm(l, STEP_TEXT_MM))
-        .fold(0.0, f64::max);
-    let h = lines.len() as f64 * STEP_LINE_MM + 1.0;
     let lo = DVec2::splat(margin_mm);
     let hi = DVec2::new(d.width_mm - margin_mm, d.height_mm - margin_mm);
-    let corner = pdf::free_spot(d, DVec2::new(w + 2.0, h + 2.0), (lo, hi))
-        .map(|p| p + DVec2::splat(1.0))
-        .unwrap_or(lo);
+    let mut chosen = None;
+    for max_w in [f64::INFINITY, 90.0, 70.0, 55.0, 45.0, 35.0] {
+        let wrapped = wrap(lines, max_w);
+        let w = wrapped
+            .iter()
+            .map(|l| pdf::text_width_mm(l, STEP_TEXT_MM))
+            .fold(0.0, f64::max);
+        let h = wrapped.len() as f64 * STEP_LINE_MM + 1.0;
+        if let Some(p) = pdf::free_spot(d, DVec2::new(w + 2.0, h + 2.0), (lo, hi)) {
+            chosen = Some((p + DVec2::splat(1.0), wrapped));
+            break;
+        }
+    }
+    let (corner, lines) = chosen.unwrap_or_else(|| (lo, lines.to_vec()));
     for (k, l) in lines.iter().enumerate() {
         let pos = corner + DVec2::new(0.0, (k as f64 + 0.8) * STEP_LINE_MM);
         d.texts
@@ -223,7 +251,10 @@ pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, 
             .paths
             .push(circle(Operation::Annotation, m, REGISTRATION_RING_MM));
         let r = 0.5 * REGISTRATION_RING_MM + 1.0;
-        for (a, b) in [(DVec2::new(-r, 0.0), DVec2::new(r, 0.0)), (DVec2::new(0.0, -r), DVec2::new(0.0, r))] {
+        for (a, b) in [
+            (DVec2::new(-r, 0.0), DVec2::new(r, 0.0)),
+            (DVec2::new(0.0, -r), DVec2::new(0.0, r)),
+        ] {
             front.paths.push(PathItem::sheet(
                 Operation::Annotation,
                 vec![m + a, m + b],
@@ -271,13 +302,17 @@ pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, 
     }
     let front_name = format!("sheet-{number:02}.svg");
     let back_steps = vec![
-        format!("STEP 1 of 2, BACK of sheet {number}: run this file FIRST on the uncut sheet, its corner at the origin."),
+        format!(
+            "STEP 1 of 2, BACK of sheet {number}: run this file FIRST on the uncut sheet, its corner at the origin."
+        ),
         if marks.is_empty() {
             "It scores the valley folds (from the back).".to_string()
         } else {
             "It cuts 3 registration holes in the margin and scores the valley folds.".to_string()
         },
-        format!("Then turn the sheet over left to right (top stays top), same corner, and run {front_name}."),
+        format!(
+            "Then turn the sheet over left to right (top stays top), same corner, and run {front_name}."
+        ),
     ];
     place_steps(&mut back, &back_steps, margin_mm);
     (front, back)
@@ -338,9 +373,8 @@ mod tests {
         assert_eq!(back.paths[0].points[0].x, 90.0);
         assert_eq!(back.paths[0].points[1].x, 88.0);
         // Three holes on the back land on the three rings of the front after the turn.
-        let centre = |p: &PathItem| {
-            p.points.iter().copied().sum::<glam::DVec2>() / p.points.len() as f64
-        };
+        let centre =
+            |p: &PathItem| p.points.iter().copied().sum::<glam::DVec2>() / p.points.len() as f64;
         let holes: Vec<_> = back
             .paths
             .iter()
@@ -358,7 +392,13 @@ mod tests {
             assert!((100.0 - h.x - r.x).abs() < 1e-9 && (h.y - r.y).abs() < 1e-9);
         }
         // The order: back first, then turn, then the front (outer cuts last).
-        let text = |d: &Drawing| d.texts.iter().map(|t| t.text.clone()).collect::<Vec<_>>().join(" ");
+        let text = |d: &Drawing| {
+            d.texts
+                .iter()
+                .map(|t| t.text.clone())
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
         assert!(text(&back).contains("STEP 1 of 2") && text(&back).contains("FIRST"));
         assert!(text(&front).contains("STEP 2 of 2") && text(&front).contains("first"));
     }

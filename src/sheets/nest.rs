@@ -245,7 +245,8 @@ pub fn nest(parts: &[Part], opts: &NestOptions) -> Result<Nesting, NestError> {
     // Small jobs that use more sheets than their area needs: try again with fine rotation
     // steps (a few degrees decide whether two long nets interlock on one sheet), keep the
     // better result.
-    let usable = (opts.sheet_w_mm - 2.0 * opts.margin_mm) * (opts.sheet_h_mm - 2.0 * opts.margin_mm);
+    let usable =
+        (opts.sheet_w_mm - 2.0 * opts.margin_mm) * (opts.sheet_h_mm - 2.0 * opts.margin_mm);
     let area: f64 = prepared.iter().map(|p| p.area).sum();
     let bound = (area / usable - 1e-9).ceil().max(1.0) as usize;
     if opts.free_rotation && parts.len() <= FINE_MAX_PARTS && best.sheets > bound {

@@ -130,9 +130,7 @@ fn tab_inside(a: DVec2, b: DVec2, width: f64, partner: &[DVec2]) -> Option<(Vec<
             let free_ok = tab
                 .iter()
                 .filter(|t| t.distance(p) > 1e-9 && t.distance(q) > 1e-9)
-                .all(|&t| {
-                    inside_ring(t, partner) && ring_distance(t, partner) >= TAB_MARGIN_MM
-                });
+                .all(|&t| inside_ring(t, partner) && ring_distance(t, partner) >= TAB_MARGIN_MM);
             if !free_ok {
                 continue;
             }
@@ -243,7 +241,11 @@ fn cut_fold(net: &mut Net, k: usize, label: usize, tab_mm: f64) -> SplitSeam {
     }
     let side = |face: usize, a: DVec2, b: DVec2| Cut {
         edge: fold.edge,
-        piece: if in_moved.contains(&face) { new_id } else { pid },
+        piece: if in_moved.contains(&face) {
+            new_id
+        } else {
+            pid
+        },
         face,
         a,
         b,

@@ -35,11 +35,17 @@ fn fits(piece: &Piece, w: f64, h: f64, kerf_mm: f64, free_rotation: bool) -> boo
 
 /// The nets of the job with every piece fitted to the sheet, and notes saying what was split.
 /// `band_mm` is the height kept free for the footer block.
-pub(super) fn fit_nets(input: &ComposeInput, band_mm: f64) -> (Vec<(String, Net, usize)>, Vec<String>) {
+pub(super) fn fit_nets(
+    input: &ComposeInput,
+    band_mm: f64,
+) -> (Vec<(String, Net, usize)>, Vec<String>) {
     let s = &input.sheet;
     let kerf = input.material.kerf_mm;
     let free = input.options.free_rotation;
-    let (w, h) = (s.width_mm - 2.0 * s.margin_mm, s.height_mm - 2.0 * s.margin_mm);
+    let (w, h) = (
+        s.width_mm - 2.0 * s.margin_mm,
+        s.height_mm - 2.0 * s.margin_mm,
+    );
     let mut notes = Vec::new();
     let nets = input
         .nets
@@ -57,7 +63,14 @@ pub(super) fn fit_nets(input: &ComposeInput, band_mm: f64) -> (Vec<(String, Net,
                 r = split_to_fit(&mut split, &fits_in(h));
                 above = false;
             }
-            notes.push(note(tile, net, &r, s.name.as_str(), w, if above { h - band_mm } else { h }));
+            notes.push(note(
+                tile,
+                net,
+                &r,
+                s.name.as_str(),
+                w,
+                if above { h - band_mm } else { h },
+            ));
             (tile.clone(), split, *copies)
         })
         .collect();
@@ -74,7 +87,10 @@ fn note(tile: &str, net: &Net, r: &SplitReport, sheet: &str, w: f64, h: f64) -> 
         .iter()
         .map(|s| match s.tab_mm {
             Some(t) => format!("{} ({:.1} mm, tab {:.1} mm)", s.label, s.length_mm, t),
-            None => format!("{} ({:.1} mm, no tab fitted: glue a strip)", s.label, s.length_mm),
+            None => format!(
+                "{} ({:.1} mm, no tab fitted: glue a strip)",
+                s.label, s.length_mm
+            ),
         })
         .collect();
     let mut n = format!(

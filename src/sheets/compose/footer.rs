@@ -216,11 +216,19 @@ fn legend_column(valley: LineStyle, mountain: LineStyle) -> Block {
     let mut k = 0;
     while k < row_p.len() {
         let x0 = row_p[k].points[0].x;
-        let n = if row_p[k].op == Operation::TabFill { 3 } else { 1 };
+        let n = if row_p[k].op == Operation::TabFill {
+            3
+        } else {
+            1
+        };
         let dy = entry as f64 * LEGEND_ROW_MM;
         for p in &row_p[k..k + n] {
             paths.push(PathItem {
-                points: p.points.iter().map(|q| DVec2::new(q.x - x0, q.y + dy)).collect(),
+                points: p
+                    .points
+                    .iter()
+                    .map(|q| DVec2::new(q.x - x0, q.y + dy))
+                    .collect(),
                 ..p.clone()
             });
         }
@@ -324,7 +332,11 @@ pub fn scatter(
             .find_map(|b| find_spot(b.w, b.h, lo, hi, &obstacles, clearance).map(|s| (b, s)))?;
         let (p, t) = place(b, origin, turned);
         let (bw, bh) = if turned { (b.h, b.w) } else { (b.w, b.h) };
-        let top = if turned { origin - DVec2::new(0.0, bh) } else { origin };
+        let top = if turned {
+            origin - DVec2::new(0.0, bh)
+        } else {
+            origin
+        };
         obstacles.push(rect(top.x, top.y, top.x + bw, top.y + bh));
         paths.extend(p);
         texts.extend(t);
