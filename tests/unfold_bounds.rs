@@ -78,12 +78,20 @@ fn the_cli_ends_pathological_cubes_in_seconds() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     let obj = |m: &Mesh| wovenfold::mesh::obj::write_obj(&[("m", m)], "test");
+    // (file, mesh, --size, exit code): taken as mm, a 1e5 mm or 1e200 mm mesh is refused with
+    // its size; scaled, the pulled cubes unfold.
     let cases = [
-        ("z1e5.obj", obj(&pulled_cube(100.0, 1e5)), None),
-        ("z999999.obj", obj(&pulled_cube(100.0, 999_999.0)), Some("150")),
-        ("big.obj", obj(&Mesh::cube(1e200)), None),
+        ("z1e5.obj", obj(&pulled_cube(100.0, 1e5)), None, 2),
+        ("z1e5.obj", obj(&pulled_cube(100.0, 1e5)), Some("150"), 0),
+        (
+            "z999999.obj",
+            obj(&pulled_cube(100.0, 999_999.0)),
+            Some("150"),
+            0,
+        ),
+        ("big.obj", obj(&Mesh::cube(1e200)), None, 2),
     ];
-    for (name, text, size) in &cases {
+    for (name, text, size, code) in &cases {
         let p = d.join(name);
         std::fs::write(&p, text).unwrap();
         let p = p.to_str().unwrap().to_string();
@@ -92,11 +100,17 @@ fn the_cli_ends_pathological_cubes_in_seconds() {
             args.extend(["--size", s]);
         }
         let t = Instant::now();
-        let r = harness::run_in(&args, Some(d), harness::Sink::Capture, harness::Sink::Capture);
+        let r = harness::run_in(
+            &args,
+            Some(d),
+            harness::Sink::Capture,
+            harness::Sink::Capture,
+        );
         assert!(t.elapsed() < BOUND, "{name}: {:?}", t.elapsed());
-        match *name {
-            "big.obj" => harness::assert_input_error(&r, &args, &["mesh size", "--size"]),
-            _ => assert_eq!(r.code, Some(0), "{name}: {}", r.stderr),
+        if *code == 2 {
+            harness::assert_input_error(&r, &args, &["mesh size", "--size"]);
+        } else {
+            assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
         }
     }
 }
@@ -151,7 +165,11 @@ fn a_prism_with_1000_gon_caps_unfolds_in_seconds() {
         let u = u.unwrap();
         assert!(t < BOUND, "n = {n}: {t:?}");
         check(&u, &format!("prism {n}"));
-        assert!(u.net.pieces.len() <= 3, "n = {n}: {} pieces", u.net.pieces.len());
+        assert!(
+            u.net.pieces.len() <= 3,
+            "n = {n}: {} pieces",
+            u.net.pieces.len()
+        );
     }
 }
 

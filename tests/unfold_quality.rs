@@ -21,7 +21,11 @@ fn check_all(u: &Unfolding, what: &str) {
     assert_forest(&u.mesh, &u.net);
     assert_saddle_rule(&u.mesh, &u.net);
     let missing = assert_cuts(&u.mesh, &u.net);
-    assert_eq!(missing, u.tabs.missing + u.tabs.short, "{what}: missing tabs");
+    assert_eq!(
+        missing,
+        u.tabs.missing + u.tabs.short,
+        "{what}: missing tabs"
+    );
     let area = max_overlap_area(&u.net);
     assert!(area < 1e-4, "{what}: overlap area {area:e} mm^2");
     assert_eq!(u.overlaps, 0, "{what}: overlaps");
@@ -155,7 +159,11 @@ fn split_torus(n: usize, m: usize, big: f64, small: f64) -> Mesh {
 fn quad_diagonals_of_a_split_torus_are_never_cut() {
     let m = split_torus(20, 10, 60.0, 20.0);
     let u = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
-    assert_eq!(u.mesh.faces.len(), 200, "every triangle pair merged back into its quad");
+    assert_eq!(
+        u.mesh.faces.len(),
+        200,
+        "every triangle pair merged back into its quad"
+    );
     assert!(u.mesh.faces.iter().all(|f| f.len() == 4));
     assert_eq!(coplanar_cuts(&u), 0);
     check_all(&u, "torus");
@@ -219,7 +227,10 @@ fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
     for (name, baseline) in SHARED {
         let u = unfold::unfold(&mesh(name, 60.0), &opts).unwrap();
         let pieces = u.net.pieces.len();
-        assert!(pieces <= baseline, "{name}: {pieces} pieces (baseline {baseline})");
+        assert!(
+            pieces <= baseline,
+            "{name}: {pieces} pieces (baseline {baseline})"
+        );
         total += pieces;
         for p in 0..pieces {
             let hull = convex_hull(&u.net.piece_points(p));

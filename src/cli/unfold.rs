@@ -59,9 +59,11 @@ pub const MAX_TIME_LIMIT_S: f64 = 86_400.0;
 /// Checks `--time-limit`.
 pub fn time_limit(t: Option<f64>) -> Result<Option<f64>, CliError> {
     match t {
-        Some(t) if !(t.is_finite() && t > 0.0 && t <= MAX_TIME_LIMIT_S) => Err(CliError::input(
-            format!("time-limit = {t} is out of range: allowed 0 < time-limit <= {MAX_TIME_LIMIT_S} (s)"),
-        )),
+        Some(t) if !(t.is_finite() && t > 0.0 && t <= MAX_TIME_LIMIT_S) => {
+            Err(CliError::input(format!(
+                "time-limit = {t} is out of range: allowed 0 < time-limit <= {MAX_TIME_LIMIT_S} (s)"
+            )))
+        }
         t => Ok(t),
     }
 }

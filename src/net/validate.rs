@@ -170,7 +170,11 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
         .pieces
         .iter()
         .flat_map(|p| p.faces.iter())
-        .flat_map(|f| f.polygon.iter().map(|q| (f.face, q.x.to_bits(), q.y.to_bits())))
+        .flat_map(|f| {
+            f.polygon
+                .iter()
+                .map(|q| (f.face, q.x.to_bits(), q.y.to_bits()))
+        })
         .collect();
     // An endpoint: finite, in the piece's extent, on the outline of each given face.
     let endpoint = |field: String, q: DVec2, piece: usize, faces: &[usize]| {

@@ -45,7 +45,11 @@ impl Merged {
 
     /// Number of input faces that went into merged faces.
     pub fn faces(&self) -> usize {
-        self.origin.iter().filter(|o| o.len() > 1).map(Vec::len).sum()
+        self.origin
+            .iter()
+            .filter(|o| o.len() > 1)
+            .map(Vec::len)
+            .sum()
     }
 }
 
@@ -163,10 +167,11 @@ pub fn merge_coplanar(mesh: &Mesh) -> (Mesh, Merged) {
 }
 
 fn bounds(mesh: &Mesh, f: usize) -> (DVec3, DVec3) {
-    mesh.faces[f].iter().fold(
-        (DVec3::INFINITY, DVec3::NEG_INFINITY),
-        |(lo, hi), &v| (lo.min(mesh.positions[v]), hi.max(mesh.positions[v])),
-    )
+    mesh.faces[f]
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(mesh.positions[v]), hi.max(mesh.positions[v]))
+        })
 }
 
 /// True when face g, joined to region `rid`, keeps it a disk (see the module documentation).

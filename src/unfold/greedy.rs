@@ -85,9 +85,12 @@ pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outco
     // Tabs stand up to their width outside a piece's outline, on every side.
     let limits = Limits {
         deadline,
-        max_piece: opts
-            .max_piece_mm
-            .map(|(w, h)| ((w - 2.0 * opts.tab_mm).max(0.0), (h - 2.0 * opts.tab_mm).max(0.0))),
+        max_piece: opts.max_piece_mm.map(|(w, h)| {
+            (
+                (w - 2.0 * opts.tab_mm).max(0.0),
+                (h - 2.0 * opts.tab_mm).max(0.0),
+            )
+        }),
     };
     let lower = components(prep);
     let defects = prep.mesh.angle_defects();
@@ -132,7 +135,7 @@ pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outco
 /// Fills in the measures of a finished run.
 pub(crate) fn finish(prep: &Prepared, o: &mut Outcome, defects: &[f64]) {
     o.tight = super::tile_net::tight_leaves(prep, &o.fold, defects);
-    o.compactness = if std::env::var_os("WF_NO_COMPACT").is_some() { 0.0 } else { compactness(prep, &o.fold) };
+    o.compactness = compactness(prep, &o.fold);
 }
 
 /// Sum of the pieces' convex-hull areas over the sum of their face areas, rounded to 1e-3.
@@ -140,7 +143,10 @@ pub fn compactness(prep: &Prepared, fold: &[bool]) -> f64 {
     let pieces = prep.place(fold);
     let (mut hull, mut area) = (0.0, 0.0);
     for p in &pieces {
-        let pts: Vec<DVec2> = p.iter().flat_map(|(_, poly)| poly.iter().copied()).collect();
+        let pts: Vec<DVec2> = p
+            .iter()
+            .flat_map(|(_, poly)| poly.iter().copied())
+            .collect();
         hull += compact::hull_area(&convex_hull(&pts));
         area += p
             .iter()
@@ -188,7 +194,7 @@ pub fn edge_order(prep: &Prepared, r: usize, seed: u64) -> Vec<usize> {
                 x += 1.0;
             }
             x += noise * rng.next_f64();
-            if d.fold_angle.abs() < COPLANAR_RAD && std::env::var_os("WF_NO_FIRST").is_none() {
+            if d.fold_angle.abs() < COPLANAR_RAD {
                 x -= COPLANAR_FIRST;
             }
             (x, i.index())

@@ -9,10 +9,10 @@
 //! - [`Prepared`]: per-face data every strategy shares; [`Prepared::net`] turns a fold set into
 //!   a net.
 
+pub mod compact;
 pub mod coplanar;
 pub mod dual;
 pub mod geom2;
-pub mod compact;
 pub mod greedy;
 pub mod overlap;
 pub mod repair;
@@ -126,7 +126,11 @@ pub fn grid_cell(local: &[Vec<DVec2>], tris: &[Vec<[usize; 3]>], start: f64) -> 
     let mut cell = if start.is_finite() && start > 0.0 {
         start
     } else {
-        boxes.iter().map(|b| b.x).fold(0.0, f64::max).max(f64::MIN_POSITIVE)
+        boxes
+            .iter()
+            .map(|b| b.x)
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE)
     };
     for _ in 0..2100 {
         let cover: f64 = boxes
@@ -484,6 +488,9 @@ pub struct Unfolding {
     pub timed_out: bool,
 }
 
+/// Most orientations [`arrange`] tries per piece (hull edges; all of them on smaller hulls).
+pub const ARRANGE_ORIENTATIONS: usize = 1024;
+
 /// Rounds of coplanar merging (each round usually finds nothing after the first).
 const MERGE_PASSES: usize = 4;
 
@@ -513,7 +520,7 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
     // have), composing the origins back to input faces.
     let mut planar = planar;
     let mut origin: Vec<Vec<usize>> = input_of.iter().map(|&f| vec![f]).collect();
-    for _ in 0..if std::env::var_os("WF_NO_MERGE").is_some() { 0 } else { MERGE_PASSES } {
+    for _ in 0..MERGE_PASSES {
         let (next, m) = coplanar::merge_coplanar(&planar);
         if m.groups() == 0 {
             break;
@@ -635,7 +642,10 @@ pub fn arrange(net: &mut Net, max_piece: Option<(f64, f64)>) {
     for pid in 0..net.pieces.len() {
         let hull = geom2::convex_hull(&net.piece_points(pid));
         let mut best = (true, f64::INFINITY, 0.0);
-        for i in 0..hull.len() {
+        // Every hull edge's orientation (at most ARRANGE_ORIENTATIONS of them, evenly spread,
+        // so that a hull of 300,000 corners costs O(n), not O(n^2)).
+        let step = hull.len().div_ceil(ARRANGE_ORIENTATIONS).max(1);
+        for i in (0..hull.len()).step_by(step) {
             let d = hull[(i + 1) % hull.len()] - hull[i];
             let ang = -d.y.atan2(d.x);
             let r = Rigid::rotation(ang);

@@ -270,7 +270,10 @@ mod tests {
         assert!(g.map.len() <= MAX_CELLS as usize);
         assert_eq!(g.big.len(), 1);
         // A small query inside the huge triangle, a huge query over the small one.
-        assert_eq!(g.first_overlap(t([(1., 1.), (2., 1.), (1., 2.)]), |_| false), Some(1));
+        assert_eq!(
+            g.first_overlap(t([(1., 1.), (2., 1.), (1., 2.)]), |_| false),
+            Some(1)
+        );
         let q = t([(1.5e5, -1e5), (3e5, -1e5), (1.5e5, 1e5)]);
         assert_eq!(g.all_overlaps(q, |_| false), vec![2]);
     }

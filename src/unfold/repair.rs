@@ -10,15 +10,17 @@
 //! batch replaces the current net when it has fewer pieces, or as many pieces that are less
 //! even (a larger sum of squared piece sizes: small pieces shrink, which makes them easier to
 //! dissolve later). The best net seen is returned. The number of steps is fixed
-//! ([`REPAIR_STEPS_PER_RESTART`] per restart of the budget), so the result does not depend on
+//! (one per [`RESTARTS_PER_REPAIR_STEP`] restarts of the budget), so the result does not depend on
 //! the machine; only the time limit can stop it early.
 
 use super::greedy::{Limits, Outcome, PARALLEL_FACES, edge_order, run};
 use super::{Prepared, SplitMix, UnfoldOptions};
 use rayon::prelude::*;
 
-/// Repair steps per restart of the search budget (`--restarts`).
-pub const REPAIR_STEPS_PER_RESTART: usize = 3;
+/// Restarts of the search budget (`--restarts`) per repair step: 8 steps at the default 16
+/// restarts, half again the greedy's work (more steps find fewer pieces on some meshes, e.g.
+/// spot_control_mesh 6 -> 4 pieces at 96 steps, but cost their time on every mesh).
+pub const RESTARTS_PER_REPAIR_STEP: usize = 2;
 
 /// Steps evaluated per batch (fixed, so results do not depend on the thread count).
 const BATCH: usize = 4;
@@ -60,7 +62,11 @@ pub fn pieces_of(prep: &Prepared, fold: &[bool]) -> (Vec<usize>, Vec<Vec<usize>>
 }
 
 fn sum_sq(prep: &Prepared, fold: &[bool]) -> usize {
-    pieces_of(prep, fold).1.iter().map(|p| p.len() * p.len()).sum()
+    pieces_of(prep, fold)
+        .1
+        .iter()
+        .map(|p| p.len() * p.len())
+        .sum()
 }
 
 /// One repair step from `cur`: the order that rebuilds the region around a small piece.
@@ -105,7 +111,9 @@ fn step_order(prep: &Prepared, cur: &Outcome, base: &[usize], seed: u64, k: usiz
     // 1. The kept pieces' folds.
     for (i, d) in g.edge_weights().enumerate() {
         if cur.fold[d.edge] {
-            let (a, b) = g.edge_endpoints(petgraph::graph::EdgeIndex::new(i)).expect("edge");
+            let (a, b) = g
+                .edge_endpoints(petgraph::graph::EdgeIndex::new(i))
+                .expect("edge");
             if !region(g[a]) && !region(g[b]) {
                 order.push(i);
                 used[i] = true;
@@ -147,8 +155,7 @@ pub fn repair(
     defects: &[f64],
     lower: usize,
 ) -> Outcome {
-    let per: usize = std::env::var("WF_REPAIR").ok().and_then(|v| v.parse().ok()).unwrap_or(REPAIR_STEPS_PER_RESTART);
-    let steps = per * opts.restarts.max(1);
+    let steps = opts.restarts.max(1).div_ceil(RESTARTS_PER_REPAIR_STEP);
     let base = edge_order(prep, 0, opts.seed);
     let mut cur = best.clone();
     let mut cur_sq = sum_sq(prep, &cur.fold);

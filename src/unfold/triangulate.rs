@@ -76,7 +76,8 @@ pub fn ear_clip(p: &[DVec2]) -> Vec<[usize; 3]> {
     let n = p.len();
     let mut prev: Vec<usize> = (0..n).map(|i| (i + n - 1) % n).collect();
     let mut next: Vec<usize> = (0..n).map(|i| (i + 1) % n).collect();
-    let convex = |prev: &[usize], next: &[usize], b: usize| orient(p[prev[b]], p[b], p[next[b]]) > 0.0;
+    let convex =
+        |prev: &[usize], next: &[usize], b: usize| orient(p[prev[b]], p[b], p[next[b]]) > 0.0;
     // Grid of the non-convex corners.
     let (lo, hi) = super::geom2::bbox(p.iter().copied());
     let reflex: Vec<usize> = (0..n).filter(|&i| !convex(&prev, &next, i)).collect();
@@ -94,32 +95,33 @@ pub fn ear_clip(p: &[DVec2]) -> Vec<[usize; 3]> {
         active[r] = true;
     }
     let same = |i: usize, j: usize| p[i] == p[j];
-    let is_ear = |prev: &[usize], next: &[usize], active: &[bool], cells: &[Vec<usize>], b: usize| {
-        let (a, c) = (prev[b], next[b]);
-        if orient(p[a], p[b], p[c]) <= 0.0 {
-            return false;
-        }
-        let tlo = p[a].min(p[b]).min(p[c]);
-        let thi = p[a].max(p[b]).max(p[c]);
-        let (x0, y0) = cell_of(tlo);
-        let (x1, y1) = cell_of(thi);
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                for &q in &cells[y * side + x] {
-                    if !active[q] || q == a || q == b || q == c || same(q, a) || same(q, c) {
-                        continue;
-                    }
-                    if orient(p[a], p[b], p[q]) >= 0.0
-                        && orient(p[b], p[c], p[q]) >= 0.0
-                        && orient(p[c], p[a], p[q]) >= 0.0
-                    {
-                        return false;
+    let is_ear =
+        |prev: &[usize], next: &[usize], active: &[bool], cells: &[Vec<usize>], b: usize| {
+            let (a, c) = (prev[b], next[b]);
+            if orient(p[a], p[b], p[c]) <= 0.0 {
+                return false;
+            }
+            let tlo = p[a].min(p[b]).min(p[c]);
+            let thi = p[a].max(p[b]).max(p[c]);
+            let (x0, y0) = cell_of(tlo);
+            let (x1, y1) = cell_of(thi);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    for &q in &cells[y * side + x] {
+                        if !active[q] || q == a || q == b || q == c || same(q, a) || same(q, c) {
+                            continue;
+                        }
+                        if orient(p[a], p[b], p[q]) >= 0.0
+                            && orient(p[b], p[c], p[q]) >= 0.0
+                            && orient(p[c], p[a], p[q]) >= 0.0
+                        {
+                            return false;
+                        }
                     }
                 }
             }
-        }
-        true
-    };
+            true
+        };
     let mut tris = Vec::with_capacity(n - 2);
     let mut remaining = n;
     let mut cur = 0usize;
@@ -182,8 +184,14 @@ mod tests {
         assert_eq!(tris.len(), p.len() - 2);
         let total: f64 = super::super::geom2::signed_area2(p);
         let sum: f64 = tris.iter().map(|t| area2(p, t)).sum();
-        assert!((total - sum).abs() <= 1e-9 * total.abs(), "{total} vs {sum}");
-        assert!(tris.iter().all(|t| area2(p, t) >= 0.0), "a triangle is clockwise");
+        assert!(
+            (total - sum).abs() <= 1e-9 * total.abs(),
+            "{total} vs {sum}"
+        );
+        assert!(
+            tris.iter().all(|t| area2(p, t) >= 0.0),
+            "a triangle is clockwise"
+        );
     }
 
     #[test]
@@ -197,10 +205,7 @@ mod tests {
         check_tiling(&p, &t);
         // Balanced: the longest side of the largest triangles is the chord of a third; the
         // number of triangles longer than a tenth of the radius is small.
-        let long = t
-            .iter()
-            .filter(|t| p[t[0]].distance(p[t[2]]) > 5.0)
-            .count();
+        let long = t.iter().filter(|t| p[t[0]].distance(p[t[2]]) > 5.0).count();
         assert!(long < 100, "{long} long triangles");
     }
 
@@ -221,7 +226,10 @@ mod tests {
     fn comb_is_tiled() {
         // A comb: teeth of height 10 along a base of width 2 * teeth.
         let teeth = 200;
-        let mut p = vec![DVec2::new(2.0 * teeth as f64, -1.0), DVec2::new(2.0 * teeth as f64, 0.0)];
+        let mut p = vec![
+            DVec2::new(2.0 * teeth as f64, -1.0),
+            DVec2::new(2.0 * teeth as f64, 0.0),
+        ];
         for k in (0..teeth).rev() {
             let x = 2.0 * k as f64;
             p.push(DVec2::new(x + 1.0, 0.0));
