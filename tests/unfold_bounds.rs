@@ -81,17 +81,30 @@ fn the_cli_ends_pathological_cubes_in_seconds() {
     // (file, mesh, --size, exit code): taken as mm, a 1e5 mm or 1e200 mm mesh is refused with
     // its size; scaled, the pulled cubes unfold.
     let cases = [
-        ("z1e5.obj", obj(&pulled_cube(100.0, 1e5)), None, 2),
-        ("z1e5.obj", obj(&pulled_cube(100.0, 1e5)), Some("150"), 0),
+        (
+            "z1e5.obj",
+            obj(&pulled_cube(100.0, 1e5)),
+            None,
+            2,
+            "mesh size",
+        ),
+        (
+            "z1e5.obj",
+            obj(&pulled_cube(100.0, 1e5)),
+            Some("150"),
+            0,
+            "",
+        ),
         (
             "z999999.obj",
             obj(&pulled_cube(100.0, 999_999.0)),
             Some("150"),
             0,
+            "",
         ),
-        ("big.obj", obj(&Mesh::cube(1e200)), None, 2),
+        ("big.obj", obj(&Mesh::cube(1e200)), None, 2, "1e200"),
     ];
-    for (name, text, size, code) in &cases {
+    for (name, text, size, code, needle) in &cases {
         let p = d.join(name);
         std::fs::write(&p, text).unwrap();
         let p = p.to_str().unwrap().to_string();
@@ -108,7 +121,7 @@ fn the_cli_ends_pathological_cubes_in_seconds() {
         );
         assert!(t.elapsed() < BOUND, "{name}: {:?}", t.elapsed());
         if *code == 2 {
-            harness::assert_input_error(&r, &args, &["mesh size", "--size"]);
+            harness::assert_input_error(&r, &args, &[needle, "out of range"]);
         } else {
             assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
         }

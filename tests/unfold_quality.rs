@@ -157,11 +157,13 @@ fn split_torus(n: usize, m: usize, big: f64, small: f64) -> Mesh {
 
 #[test]
 fn quad_diagonals_of_a_split_torus_are_never_cut() {
-    let m = split_torus(20, 10, 60.0, 20.0);
+    // 9 quads around the tube: no ring of quads is horizontal (with an even count the top and
+    // bottom rings are flat annuli, which merge into larger faces and must be cut once).
+    let m = split_torus(20, 9, 60.0, 20.0);
     let u = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
     assert_eq!(
         u.mesh.faces.len(),
-        200,
+        180,
         "every triangle pair merged back into its quad"
     );
     assert!(u.mesh.faces.iter().all(|f| f.len() == 4));
