@@ -284,7 +284,7 @@ pub fn run(prep: &Prepared, order: &[usize], restart: usize, limits: &Limits) ->
         let mut progress = false;
         for &di in order {
             attempts += 1;
-            if attempts % CLOCK_EVERY == 0 && limits.expired() {
+            if attempts.is_multiple_of(CLOCK_EVERY) && limits.expired() {
                 timed_out = true;
                 break 'passes;
             }
