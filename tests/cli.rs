@@ -202,6 +202,9 @@ fn unfold_reports_and_writes() {
         "../shared/meshes/cube.obj",
         "--size",
         "100",
+        // The one-piece cross (300 x 400 mm) does not fit the default --max-piece (A4).
+        "--max-piece",
+        "none",
         "-o",
         net.to_str().unwrap(),
         "--obj",
