@@ -219,8 +219,10 @@ fn unfold_reports_and_writes() {
 fn sample_jobs_build() {
     for entry in std::fs::read_dir("samples").unwrap() {
         let path = entry.unwrap().path();
-        // Weave samples are built and checked by tests/weave_cli.rs.
-        let weave = std::fs::read_to_string(&path).is_ok_and(|t| t.contains("[weave]"));
+        // Weave samples are built and checked by tests/weave_cli.rs, loft samples (no tile,
+        // net or sheets of a tile) by tests/loft_cli.rs.
+        let weave = std::fs::read_to_string(&path)
+            .is_ok_and(|t| t.contains("[weave]") || t.contains("[loft]"));
         if path.extension().is_some_and(|e| e == "toml") && !weave {
             let dir = tempfile::tempdir().unwrap();
             let o = wf(&[

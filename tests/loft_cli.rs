@@ -40,6 +40,7 @@ fn loft_writes_layers_meshes_sheets_and_guide() {
         "sheet-01.svg",
         "stacking-guide.svg",
         "sheets.pdf",
+        "stacking-guide.pdf",
         "summary.json",
     ] {
         assert!(dir.join(f).is_file(), "{f}");

@@ -1,7 +1,8 @@
 //! `wovenfold loft`: Delaunay-loft woven tiles (the thesis) to a kit folder: `layers.json`,
 //! `layers-preview.svg`, one mesh per tile (`tiles/tile-NN.obj|stl`), the stacked-slice cut
-//! sheets (`sheet-NN.svg`), the stacking guide (`stacking-guide.svg`, first page of
-//! `sheets.pdf`) and `summary.json`. The same runs for a job's `[loft]` section.
+//! sheets (`sheet-NN.svg`, `sheets.pdf`), the stacking guide (`stacking-guide.svg` and
+//! `stacking-guide.pdf`) and `summary.json`. The same runs for a job's `[loft]` section.
+
 
 use super::{CliError, CliResult};
 use clap::Args;
@@ -204,6 +205,9 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
         add(out, "stacking-guide.svg".into(), kit.guide_svg.clone().into_bytes());
         if let Some(pdf) = &kit.pdf {
             add(out, "sheets.pdf".into(), pdf.clone());
+        }
+        if let Some(pdf) = &kit.guide_pdf {
+            add(out, "stacking-guide.pdf".into(), pdf.clone());
         }
         kit_json = kit.report;
     }

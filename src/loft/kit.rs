@@ -38,6 +38,9 @@ const CAP_EM: f64 = 0.7;
 /// nester: hundreds of small slices pack nearly as tightly in shelves, in milliseconds (see
 /// `docs/loft.md` for the measurements).
 pub const SHELF_PACK_ABOVE: usize = 200;
+/// The outline of the slice above is etched only where it runs at least this far (mm) inside
+/// the slice: closer to the edge it would only double the cut line.
+pub const ETCH_INSET_MM: f64 = 1.0;
 /// Spacing between parts on the sheet (mm).
 pub const PART_SPACING_MM: f64 = nest::DEFAULT_SPACING_MM;
 
@@ -135,8 +138,10 @@ pub struct LoftKit {
     pub svgs: Vec<String>,
     /// The stacking guide as SVG.
     pub guide_svg: String,
-    /// The guide page and the sheets as one PDF.
+    /// The sheets as one PDF.
     pub pdf: Option<Vec<u8>>,
+    /// The stacking guide as a one-page PDF (printed in black: the print profile).
+    pub guide_pdf: Option<Vec<u8>>,
     /// The report (JSON).
     pub report: serde_json::Value,
 }
@@ -336,7 +341,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
                     let mut run: Vec<DVec2> = Vec::new();
                     for j in 0..=ring.len() {
                         let p = ring[j % ring.len()];
-                        if s.polygon.contains(p) && s.polygon.boundary_distance(p) > 0.2 {
+                        if s.polygon.contains(p) && s.polygon.boundary_distance(p) > ETCH_INSET_MM {
                             run.push(p);
                         } else {
                             if run.len() >= 2 {
@@ -447,13 +452,23 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     }
     let guide = guide_page(loft, &rods, &slices, o, thickness);
     let svgs: Vec<String> = pages.iter().map(|d| svg::write_svg(d, &profile)).collect();
-    let guide_svg = svg::write_svg(&guide, &profile);
+    let print = cat.profile("print").ok().cloned().unwrap_or_else(|| profile.clone());
+    let guide_svg = svg::write_svg(&guide, &print);
+    let guide_pdf = o.pdf.then(|| {
+        let colours = |op: Operation| hex_rgb(print.colour(op));
+        pdf::write_pdf_with(
+            std::slice::from_ref(&guide),
+            &pdf::PdfOptions {
+                colours: &colours,
+                stroke_mm: print.stroke_mm,
+                legend: false,
+            },
+        )
+    });
     let pdf = o.pdf.then(|| {
         let colours = |op: Operation| hex_rgb(profile.colour(op));
-        let mut all = vec![guide.clone()];
-        all.extend(pages.iter().cloned());
         pdf::write_pdf_with(
-            &all,
+            &pages,
             &pdf::PdfOptions {
                 colours: &colours,
                 stroke_mm: profile.stroke_mm,
@@ -495,6 +510,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
         svgs,
         guide_svg,
         pdf,
+        guide_pdf,
         report,
     })
 }
@@ -510,7 +526,7 @@ fn put(d: &mut Drawing, y: &mut f64, size: f64, text: &str) {
 fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f64) -> Drawing {
     let p = &loft.params;
     let (w, h) = (210.0, 297.0);
-    let mut d = page(w, h, "wovenfold loft: stacking guide", "guide");
+    let mut d = page(w, h, "wovenfold loft: stacking guide", "print");
     let mut y = 18.0;
     put(&mut d, &mut y, 6.0, "Stacking guide");
     put(&mut d, &mut y,
@@ -589,7 +605,8 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
             }
         }
     }
-    y = oy + (0.5 + 0.2) * size * k + 8.0;
+    // The plan reaches 0.2 of the domain beyond every edge (tiles overhang it).
+    y = oy + (0.5 + 0.7) * size * k + 8.0;
     put(&mut d, &mut y,
         3.0,
         "Plan seen from above (top layer; dashed: the domain square). Rod centres, x and z in mm:",

@@ -49,7 +49,7 @@ pub fn preview_layers(m: usize) -> Vec<usize> {
 pub fn preview_svg(loft: &Loft) -> String {
     let show = preview_layers(loft.params.layers);
     let w = show.len() as f64 * (PANEL_PX + GAP_PX) + GAP_PX;
-    let h = PANEL_PX + 3.0 * GAP_PX;
+    let h = PANEL_PX + 4.0 * GAP_PX;
     let mut s = String::new();
     let _ = write!(
         s,
@@ -60,7 +60,7 @@ pub fn preview_svg(loft: &Loft) -> String {
     for (k, &i) in show.iter().enumerate() {
         let layer = &loft.layers[i];
         let ox = GAP_PX + k as f64 * (PANEL_PX + GAP_PX);
-        let oy = 2.0 * GAP_PX;
+        let oy = 2.5 * GAP_PX;
         // (u, v) -> page: x right, z = -v down.
         let at = |p: DVec2| (ox + (p.x + 1.0) * px, oy + (1.0 - p.y) * px);
         for (line, polys) in layer.domain.iter().enumerate() {
@@ -82,6 +82,13 @@ pub fn preview_svg(loft: &Loft) -> String {
                 );
             }
         }
+        let _ = writeln!(
+            s,
+            "<clipPath id=\"panel{k}\"><rect x=\"{}\" y=\"{}\" width=\"{PANEL_PX}\" \
+             height=\"{PANEL_PX}\"/></clipPath>\n<g clip-path=\"url(#panel{k})\">",
+            num(ox),
+            num(oy)
+        );
         for line in &loft.lines {
             let (a, b) = lines::segment(&loft.params, line, layer.state, loft.params.length);
             let (a, b) = (at(a), at(b));
@@ -95,15 +102,20 @@ pub fn preview_svg(loft: &Loft) -> String {
                 num(b.1)
             );
         }
+        s.push_str("</g>\n");
         let _ = writeln!(
             s,
-            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"13\" \
-             text-anchor=\"middle\">layer {} of {}: y = {:.3}, {:.1} deg, scale {:.3}</text>",
+            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"12\" \
+             text-anchor=\"middle\">layer {} of {}, y = {:.3}</text>\n<text x=\"{}\" \
+             y=\"{}\" font-family=\"sans-serif\" font-size=\"12\" text-anchor=\"middle\">\
+             turned {:.1} deg, scale {:.3}</text>",
             num(ox + px),
-            num(oy - 8.0),
+            num(oy - 22.0),
             i + 1,
             loft.params.layers,
             layer.y,
+            num(ox + px),
+            num(oy - 7.0),
             layer.state.angle.to_degrees(),
             layer.state.scale
         );

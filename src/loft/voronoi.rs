@@ -8,6 +8,7 @@ use super::lines::{PERIOD, wrap};
 use glam::DVec2;
 use spade::handles::FixedVertexHandle;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
+use std::collections::BTreeMap;
 
 /// Two cell corners closer than this (domain units, about 1e-10 mm on a 100 mm domain) are
 /// one corner: co-circular sites give two Delaunay triangles with the same circumcentre.
@@ -44,43 +45,46 @@ pub enum VoronoiError {
 /// Decomposes a layer: `sites` are (group, unwrapped position).
 pub fn decompose(sites: &[(usize, DVec2)]) -> Result<LayerCells, VoronoiError> {
     let n = sites.len();
-    let mut tri: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::new();
-    // handle index -> (site, copy shift)
-    let mut owner: Vec<Option<(usize, DVec2)>> = Vec::new();
-    let mut own_handle: Vec<Option<FixedVertexHandle>> = vec![None; n];
-    let mut coincident = Vec::new();
     let shifts: Vec<DVec2> = (-1..=1)
         .flat_map(|a| (-1..=1).map(move |b| DVec2::new(a as f64, b as f64) * PERIOD))
         .collect();
+    // Distinct wrapped sites (a site on top of an earlier one is reported, not inserted).
+    let mut first_at: BTreeMap<(u64, u64), usize> = BTreeMap::new();
+    let mut coincident = Vec::new();
+    let mut kept: Vec<(usize, DVec2, DVec2)> = Vec::with_capacity(n);
     for (s, &(_, p)) in sites.iter().enumerate() {
         if !p.is_finite() {
             return Err(VoronoiError::BadSite);
         }
         let w = wrap(p);
-        let own = p - w;
-        for &sh in &shifts {
-            let q = w + sh;
-            let before = tri.num_vertices();
-            let h = tri
-                .insert(Point2::new(q.x, q.y))
-                .map_err(|_| VoronoiError::BadSite)?;
-            if tri.num_vertices() == before {
-                // Coincides with an earlier site's copy.
-                if sh == DVec2::ZERO
-                    && let Some((e, _)) = owner[h.index()]
-                {
-                    coincident.push((s, e));
-                }
-                continue;
-            }
-            if owner.len() <= h.index() {
-                owner.resize(h.index() + 1, None);
-            }
-            owner[h.index()] = Some((s, sh));
-            if (sh - own).length_squared() < 1e-18 {
-                own_handle[s] = Some(h);
-            }
+        let key = ((w.x + 0.0).to_bits(), (w.y + 0.0).to_bits());
+        if let Some(&e) = first_at.get(&key) {
+            coincident.push((s, e));
+            continue;
         }
+        first_at.insert(key, s);
+        kept.push((s, w, p - w));
+    }
+    // Every kept site and its eight periodic copies, bulk loaded (order kept: the handle of
+    // point i is i).
+    let mut points = Vec::with_capacity(kept.len() * shifts.len());
+    let mut owner: Vec<Option<(usize, DVec2)>> = Vec::with_capacity(points.capacity());
+    let mut own_handle: Vec<Option<FixedVertexHandle>> = vec![None; n];
+    for &sh in &shifts {
+        for &(s, w, own) in &kept {
+            let q = w + sh;
+            if (sh - own).length_squared() < 1e-18 {
+                own_handle[s] = Some(FixedVertexHandle::from_index(points.len()));
+            }
+            points.push(Point2::new(q.x, q.y));
+            owner.push(Some((s, sh)));
+        }
+    }
+    let count = points.len();
+    let tri: DelaunayTriangulation<Point2<f64>> =
+        DelaunayTriangulation::bulk_load_stable(points).map_err(|_| VoronoiError::BadSite)?;
+    if tri.num_vertices() != count {
+        return Err(VoronoiError::BadSite);
     }
     let cell_of = |h: FixedVertexHandle| -> Option<Vec<DVec2>> {
         let v = tri.vertex(h);
