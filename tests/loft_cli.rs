@@ -18,8 +18,19 @@ fn stderr(o: &Output) -> String {
 
 fn small(dir: &Path) -> Output {
     wf(&[
-        "loft", "--cells", "2", "--sites", "6", "--layers", "9", "--size", "60", "--thickness",
-        "7.5", "-o", dir.to_str().unwrap(),
+        "loft",
+        "--cells",
+        "2",
+        "--sites",
+        "6",
+        "--layers",
+        "9",
+        "--size",
+        "60",
+        "--thickness",
+        "7.5",
+        "-o",
+        dir.to_str().unwrap(),
     ])
 }
 
@@ -69,7 +80,10 @@ fn loft_writes_layers_meshes_sheets_and_guide() {
                         .iter()
                         .map(|q| (q[0].as_f64().unwrap(), q[1].as_f64().unwrap()))
                         .collect();
-                    assert!(p.iter().all(|q| q.0.abs() <= 30.0 + 1e-9 && q.1.abs() <= 30.0 + 1e-9));
+                    assert!(
+                        p.iter()
+                            .all(|q| q.0.abs() <= 30.0 + 1e-9 && q.1.abs() <= 30.0 + 1e-9)
+                    );
                     // Shoelace in (x, z): counter-clockwise seen from +y is negative here.
                     -(0..p.len())
                         .map(|i| {
@@ -229,11 +243,13 @@ fn loft_samples_build() {
         let case = if name.contains("case1") { 1 } else { 2 };
         assert_eq!(s["case"], case, "{name}");
         assert_eq!(s["cross_without_scaling"], case == 2, "{name}");
-        assert!(s["layer_checks"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .all(|l| l["partition"] == true && l["curve_violations"] == 0));
+        assert!(
+            s["layer_checks"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|l| l["partition"] == true && l["curve_violations"] == 0)
+        );
         for t in s["tiles"].as_array().unwrap() {
             assert_eq!(t["closed"], true, "{name}");
         }
@@ -242,7 +258,10 @@ fn loft_samples_build() {
             .as_array()
             .unwrap()
             .iter()
-            .map(|l| l["holes"].as_u64().unwrap() as usize + l["disconnected_lines"].as_u64().unwrap() as usize)
+            .map(|l| {
+                l["holes"].as_u64().unwrap() as usize
+                    + l["disconnected_lines"].as_u64().unwrap() as usize
+            })
             .sum();
         if name.ends_with("extended") {
             assert!(holes > 0, "{name}: the offset opens no gap");

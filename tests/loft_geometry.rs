@@ -22,7 +22,13 @@ fn cases() -> Vec<(&'static str, LoftParams)> {
         ..LoftParams::default()
     };
     vec![
-        ("plain case 1", LoftParams { length: 1.2, ..base.clone() }),
+        (
+            "plain case 1",
+            LoftParams {
+                length: 1.2,
+                ..base.clone()
+            },
+        ),
         (
             "plain case 2",
             LoftParams {
@@ -52,8 +58,8 @@ fn cases() -> Vec<(&'static str, LoftParams)> {
             "twill case 2 extended",
             LoftParams {
                 pattern: Pattern::Twill,
-                length: 1.8,
-                offset: 0.3,
+                length: 2.2,
+                offset: 0.7,
                 ramp: Ramp::Bell(None),
                 ..base
             },
@@ -74,13 +80,19 @@ fn every_layer_partitions_the_domain() {
             let total: f64 = layer.domain.iter().map(|d| area(d)).sum();
             assert!((total - 4.0).abs() < 1e-8, "{name} layer {i}: {total}");
             assert!(layer.report.partition, "{name} layer {i}");
-            assert!(layer.domain.iter().all(|d| !d.is_empty()), "{name} layer {i}");
+            assert!(
+                layer.domain.iter().all(|d| !d.is_empty()),
+                "{name} layer {i}"
+            );
             // Pairwise disjoint interiors (every other layer: the pairs are many).
             if i % 4 == 0 {
                 for a in 0..layer.domain.len() {
                     for b in a + 1..layer.domain.len() {
                         let common = area(&intersection(&layer.domain[a], &layer.domain[b]));
-                        assert!(common < 1e-9, "{name} layer {i}: lines {a} {b} share {common}");
+                        assert!(
+                            common < 1e-9,
+                            "{name} layer {i}: lines {a} {b} share {common}"
+                        );
                     }
                 }
             }
@@ -131,7 +143,10 @@ fn tiles_are_periodic_and_tile_the_plane() {
                 }
                 let got = area(&folded);
                 let want = area(&layer.domain[t]);
-                assert!((got - want).abs() < 1e-8, "{name} layer {i} tile {t}: {got} vs {want}");
+                assert!(
+                    (got - want).abs() < 1e-8,
+                    "{name} layer {i} tile {t}: {got} vs {want}"
+                );
                 let common = area(&intersection(&folded, &layer.domain[t]));
                 assert!((common - want).abs() < 1e-8, "{name} layer {i} tile {t}");
             }
@@ -220,7 +235,10 @@ fn the_sqrt2_threshold_separates_crossing_from_clear() {
     )
     .unwrap_err()
     .to_string();
-    assert!(e.starts_with("--length = 1.5 (case 2") && e.contains("--ramp bell"), "{e}");
+    assert!(
+        e.starts_with("--length = 1.5 (case 2") && e.contains("--ramp bell"),
+        "{e}"
+    );
     // The bell ramp keeps them apart; the report still warns about the unscaled crossing.
     let l = build(&LoftParams {
         length: 1.5,
@@ -229,7 +247,11 @@ fn the_sqrt2_threshold_separates_crossing_from_clear() {
         ..LoftParams::default()
     });
     assert!(l.crossing_without_scaling.is_some());
-    assert!(l.bell_mid < root2 / 1.5 && l.bell_mid > 0.5, "{}", l.bell_mid);
+    assert!(
+        l.bell_mid < root2 / 1.5 && l.bell_mid > 0.5,
+        "{}",
+        l.bell_mid
+    );
 }
 
 #[test]
@@ -255,7 +277,10 @@ fn tile_meshes_are_watertight_with_the_expected_volume() {
             assert!((l.depth_mm() - spacing).abs() < 1e-12);
         }
         if name.ends_with("extended") {
-            assert!(disconnected > 0, "{name}: the offset should split some slices");
+            assert!(
+                disconnected > 0,
+                "{name}: the offset should split some slices"
+            );
         }
     }
 }

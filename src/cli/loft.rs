@@ -3,7 +3,6 @@
 //! sheets (`sheet-NN.svg`, `sheets.pdf`), the stacking guide (`stacking-guide.svg` and
 //! `stacking-guide.pdf`) and `summary.json`. The same runs for a job's `[loft]` section.
 
-
 use super::{CliError, CliResult};
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -182,7 +181,11 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
         out.add(&name, bytes);
         files.push(name);
     };
-    add(out, "layers.json".into(), loft::json::layers_text(&loft).into_bytes());
+    add(
+        out,
+        "layers.json".into(),
+        loft::json::layers_text(&loft).into_bytes(),
+    );
     add(
         out,
         "layers-preview.svg".into(),
@@ -200,9 +203,17 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
     if let Some(opts) = &req.kit {
         let kit = make_kit(&loft, opts).map_err(|e| kit_error(e, &req.prefix))?;
         for (i, s) in kit.svgs.iter().enumerate() {
-            add(out, format!("sheet-{:02}.svg", i + 1), s.clone().into_bytes());
+            add(
+                out,
+                format!("sheet-{:02}.svg", i + 1),
+                s.clone().into_bytes(),
+            );
         }
-        add(out, "stacking-guide.svg".into(), kit.guide_svg.clone().into_bytes());
+        add(
+            out,
+            "stacking-guide.svg".into(),
+            kit.guide_svg.clone().into_bytes(),
+        );
         if let Some(pdf) = &kit.pdf {
             add(out, "sheets.pdf".into(), pdf.clone());
         }
@@ -371,9 +382,7 @@ pub fn build_job(
         code: e.code,
         message: format!("{source}: {}", e.message),
     };
-    let params = section
-        .params()
-        .map_err(|e| in_job(CliError::input(e)))?;
+    let params = section.params().map_err(|e| in_job(CliError::input(e)))?;
     let formats = parse_formats(&section.formats, "loft.formats").map_err(in_job)?;
     let kit = section.sheets.then(|| KitOptions {
         material: {

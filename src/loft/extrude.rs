@@ -54,7 +54,7 @@ fn ccw_from(a: f64, b: f64) -> f64 {
 /// Appends the shell of `poly` between heights `z0 < z1` to `mesh`.
 pub fn extrude_into(mesh: &mut Mesh, poly: &Polygon, z0: f64, z1: f64) -> Result<(), ExtrudeError> {
     let mut rings: Vec<Vec<DVec2>> = poly.rings().filter(|r| r.len() >= 3).cloned().collect();
-    crate::sheets::kerf::split_t_junctions(&mut rings, TOUCH_MM);
+    split_touching(&mut rings, TOUCH_MM);
     for r in &mut rings {
         r.dedup_by(|a, b| key(*a) == key(*b));
         while r.len() > 1 && key(r[0]) == key(r[r.len() - 1]) {
@@ -91,8 +91,10 @@ pub fn extrude_into(mesh: &mut Mesh, poly: &Polygon, z0: f64, z1: f64) -> Result
             let (ri, i) = vs[0];
             spans.push((angle(next(ri, i) - p), angle(prev(ri, i) - p)));
         } else {
-            let ins: Vec<((usize, usize), f64)> =
-                vs.iter().map(|&(ri, i)| ((ri, i), angle(prev(ri, i) - p))).collect();
+            let ins: Vec<((usize, usize), f64)> = vs
+                .iter()
+                .map(|&(ri, i)| ((ri, i), angle(prev(ri, i) - p)))
+                .collect();
             for (s, &(ri, i)) in vs.iter().enumerate() {
                 let a_out = angle(next(ri, i) - p);
                 let (partner, a_in) = ins
@@ -158,7 +160,13 @@ pub fn extrude_into(mesh: &mut Mesh, poly: &Polygon, z0: f64, z1: f64) -> Result
         let ps = f.positions();
         let pts: Vec<DVec2> = ps.iter().map(|p| DVec2::new(p.x, p.y)).collect();
         let c = (pts[0] + pts[1] + pts[2]) / 3.0;
-        if rings.iter().filter(|r| super::union::ring_contains(r, c)).count() % 2 == 0 {
+        if rings
+            .iter()
+            .filter(|r| super::union::ring_contains(r, c))
+            .count()
+            % 2
+            == 0
+        {
             continue;
         }
         let ids: Vec<usize> = pts
@@ -181,10 +189,61 @@ pub fn extrude_into(mesh: &mut Mesh, poly: &Polygon, z0: f64, z1: f64) -> Result
         faces.push(ids.iter().map(|&l| top(l)).collect());
         faces.push(ids.iter().rev().map(|&l| bot(l)).collect());
     }
-    mesh.kinds
-        .extend(std::iter::repeat_n(crate::mesh::FaceKind::Other, faces.len()));
+    mesh.kinds.extend(std::iter::repeat_n(
+        crate::mesh::FaceKind::Other,
+        faces.len(),
+    ));
     mesh.faces.extend(faces);
     Ok(())
+}
+
+/// Inserts every vertex (of any ring, the same ring included) that lies within `tol` of the
+/// interior of an edge into that edge (after merging vertices closer than `tol`), so that a ring touching itself
+/// or another ring on an edge shares an exact vertex there (the cap triangulation would split
+/// the edge otherwise, and walls and caps would no longer share edges).
+pub fn split_touching(rings: &mut [Vec<DVec2>], tol: f64) {
+    // Vertices within `tol` of an earlier one become that one.
+    let mut seen: Vec<DVec2> = Vec::new();
+    for ring in rings.iter_mut() {
+        for v in ring.iter_mut() {
+            match seen.iter().find(|s| s.distance(*v) <= tol) {
+                Some(s) => *v = *s,
+                None => seen.push(*v),
+            }
+        }
+        ring.dedup_by(|a, b| key(*a) == key(*b));
+        while ring.len() > 1 && key(ring[0]) == key(ring[ring.len() - 1]) {
+            ring.pop();
+        }
+    }
+    let all = seen;
+    for ring in rings.iter_mut() {
+        let n = ring.len();
+        let mut out = Vec::with_capacity(n);
+        for k in 0..n {
+            let (a, b) = (ring[k], ring[(k + 1) % n]);
+            out.push(a);
+            let d = b - a;
+            let len2 = d.length_squared();
+            if len2 == 0.0 {
+                continue;
+            }
+            let (lo, hi) = (a.min(b) - tol, a.max(b) + tol);
+            let mut on: Vec<(f64, DVec2)> = all
+                .iter()
+                .filter(|v| v.cmpge(lo).all() && v.cmple(hi).all())
+                .filter_map(|&v| {
+                    let t = (v - a).dot(d) / len2;
+                    let inner = t > 0.0 && t < 1.0 && v.distance(a) > tol && v.distance(b) > tol;
+                    (inner && super::union::segment_distance(v, a, b) <= tol).then_some((t, v))
+                })
+                .collect();
+            on.sort_by(|x, y| x.0.total_cmp(&y.0));
+            on.dedup_by(|x, y| key(x.1) == key(y.1));
+            out.extend(on.into_iter().map(|(_, v)| v));
+        }
+        *ring = out;
+    }
 }
 
 #[cfg(test)]

@@ -10,9 +10,9 @@
 //! piece of a disconnected layer) is flagged: it is placed on the etched outline of itself
 //! that the slice below it carries (every slice carries its upper neighbours' outlines).
 
+use super::Loft;
 use super::render::{note_path, note_text, page};
 use super::union::{self, Polygon};
-use super::Loft;
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use crate::sheets::kerf::{self, Outline};
 use crate::sheets::material::{Catalogue, MaterialError};
@@ -191,7 +191,11 @@ pub fn rods(loft: &Loft, o: &KitOptions) -> Vec<Rods> {
 }
 
 fn order(a: DVec2, b: DVec2) -> [DVec2; 2] {
-    if (a.x, a.y) <= (b.x, b.y) { [a, b] } else { [b, a] }
+    if (a.x, a.y) <= (b.x, b.y) {
+        [a, b]
+    } else {
+        [b, a]
+    }
 }
 
 /// True when a hole of radius `r` at `c` lies inside `p` with `margin` to spare (1 um
@@ -210,9 +214,9 @@ pub fn slices(loft: &Loft, rods: &[Rods], o: &KitOptions) -> Vec<Slice> {
             let n = layer.tiles[t].len();
             for (k, poly) in layer.tiles[t].iter().enumerate() {
                 let polygon = poly.map(|q| q * mm);
-                let holes = rods[t].at.is_some_and(|at| {
-                    at.iter().all(|&c| hole_fits(&polygon, c, r, o.margin_mm))
-                });
+                let holes = rods[t]
+                    .at
+                    .is_some_and(|at| at.iter().all(|&c| hole_fits(&polygon, c, r, o.margin_mm)));
                 let piece = if n > 1 {
                     ((b'a' + (k % 26) as u8) as char).to_string()
                 } else {
@@ -234,8 +238,8 @@ pub fn slices(loft: &Loft, rods: &[Rods], o: &KitOptions) -> Vec<Slice> {
 
 /// A circle as a counter-clockwise polygon (chords within [`CIRCLE_SAGITTA_MM`]).
 pub fn circle(c: DVec2, r: f64) -> Vec<DVec2> {
-    let n = ((std::f64::consts::PI / (1.0 - CIRCLE_SAGITTA_MM / r).clamp(-1.0, 1.0).acos())
-        .ceil() as usize)
+    let n = ((std::f64::consts::PI / (1.0 - CIRCLE_SAGITTA_MM / r).clamp(-1.0, 1.0).acos()).ceil()
+        as usize)
         .clamp(12, 256);
     (0..n)
         .map(|i| c + DVec2::from_angle(i as f64 / n as f64 * std::f64::consts::TAU) * r)
@@ -245,13 +249,10 @@ pub fn circle(c: DVec2, r: f64) -> Vec<DVec2> {
 /// The label spot of a slice: the grid point with the most room (distance to the edge and to
 /// the holes), and the text size that fits there.
 fn label_spot(s: &Slice, holes: &[DVec2], r: f64) -> (DVec2, f64) {
-    let (lo, hi) = s
-        .polygon
-        .outer
-        .iter()
-        .fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(a, b), &p| {
-            (a.min(p), b.max(p))
-        });
+    let (lo, hi) = s.polygon.outer.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(a, b), &p| (a.min(p), b.max(p)),
+    );
     let step = ((hi - lo).max_element() / 24.0).max(0.2);
     let mut best = (f64::NEG_INFINITY, (lo + hi) * 0.5);
     let mut y = lo.y + 0.5 * step;
@@ -294,8 +295,12 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     let sheet = cat.sheet(&o.sheet)?;
     let profile = cat.profile(&o.profile)?.clone();
     let thickness = match o.thickness_mm {
-        Some(t) if !(t.is_finite() && t > 0.0 && t <= crate::sheets::material::MAX_THICKNESS_MM) => {
-            return Err(ParamError::number("thickness_mm", t, "0 < thickness_mm <= 50 (mm)").into());
+        Some(t)
+            if !(t.is_finite() && t > 0.0 && t <= crate::sheets::material::MAX_THICKNESS_MM) =>
+        {
+            return Err(
+                ParamError::number("thickness_mm", t, "0 < thickness_mm <= 50 (mm)").into(),
+            );
         }
         Some(t) => t,
         None => material.thickness_mm,
@@ -452,7 +457,11 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     }
     let guide = guide_page(loft, &rods, &slices, o, thickness);
     let svgs: Vec<String> = pages.iter().map(|d| svg::write_svg(d, &profile)).collect();
-    let print = cat.profile("print").ok().cloned().unwrap_or_else(|| profile.clone());
+    let print = cat
+        .profile("print")
+        .ok()
+        .cloned()
+        .unwrap_or_else(|| profile.clone());
     let guide_svg = svg::write_svg(&guide, &print);
     let guide_pdf = o.pdf.then(|| {
         let colours = |op: Operation| hex_rgb(print.colour(op));
@@ -529,7 +538,9 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
     let mut d = page(w, h, "wovenfold loft: stacking guide", "print");
     let mut y = 18.0;
     put(&mut d, &mut y, 6.0, "Stacking guide");
-    put(&mut d, &mut y,
+    put(
+        &mut d,
+        &mut y,
         3.2,
         &format!(
             "{} {}x{}, {} layers, {} sites per line, length {} L (case {}), ramp {}, {} tiles",
@@ -591,8 +602,10 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
     let mm = p.mm();
     for (ti, line) in loft.lines.iter().enumerate() {
         for poly in &loft.layers[0].tiles[ti] {
-            d.paths
-                .push(note_path(poly.outer.iter().map(|&q| at(q * mm)).collect(), true));
+            d.paths.push(note_path(
+                poly.outer.iter().map(|&q| at(q * mm)).collect(),
+                true,
+            ));
         }
         let c = at(line.centre * mm);
         d.texts.push(TextItem {
@@ -601,13 +614,18 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
         });
         if let Some(r) = rods[ti].at {
             for q in r {
-                d.paths.push(note_path(circle(at(q), (0.5 * o.rod_mm * k).max(0.6)), true));
+                d.paths.push(note_path(
+                    circle(at(q), (0.5 * o.rod_mm * k).max(0.6)),
+                    true,
+                ));
             }
         }
     }
     // The plan reaches 0.2 of the domain beyond every edge (tiles overhang it).
     y = oy + (0.5 + 0.7) * size * k + 8.0;
-    put(&mut d, &mut y,
+    put(
+        &mut d,
+        &mut y,
         3.0,
         "Plan seen from above (top layer; dashed: the domain square). Rod centres, x and z in mm:",
     );

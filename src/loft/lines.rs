@@ -156,7 +156,11 @@ pub fn direction(p: &LoftParams, line: &ControlLine, angle: f64) -> DVec2 {
 pub fn site_params(k: usize, offset: f64) -> Vec<f64> {
     (0..k)
         .map(|j| {
-            let u = if k == 1 { 0.0 } else { j as f64 / (k - 1) as f64 - 0.5 };
+            let u = if k == 1 {
+                0.0
+            } else {
+                j as f64 / (k - 1) as f64 - 0.5
+            };
             if u == 0.0 {
                 0.0
             } else {
@@ -199,7 +203,14 @@ fn coord(p: DVec2) -> Coord<f64> {
     Coord { x: p.x, y: p.y }
 }
 
-/// True when the closed segments `a` and `b` share a point (exact predicates).
+/// Segments closer than this (domain units, about 5e-11 mm on a 100 mm domain) meet: far above
+/// the rounding of the computed end points (1e-16), far below any length that matters. Lines
+/// that become collinear (twill floats at 45 degrees) are not exactly collinear in floating
+/// point, so an exact test alone would miss their overlap.
+pub const MEET_EPS: f64 = 1e-12;
+
+/// True when the closed segments `a` and `b` cross (exact orientation predicates) or come
+/// within [`MEET_EPS`] of each other.
 pub fn segments_meet(a: (DVec2, DVec2), b: (DVec2, DVec2)) -> bool {
     let (p1, p2, q1, q2) = (coord(a.0), coord(a.1), coord(b.0), coord(b.1));
     let d1 = orient2d(q1, q2, p1);
@@ -211,14 +222,12 @@ pub fn segments_meet(a: (DVec2, DVec2), b: (DVec2, DVec2)) -> bool {
     {
         return true;
     }
-    let on = |d: f64, a: DVec2, b: DVec2, p: DVec2| {
-        d == 0.0
-            && p.x >= a.x.min(b.x)
-            && p.x <= a.x.max(b.x)
-            && p.y >= a.y.min(b.y)
-            && p.y <= a.y.max(b.y)
-    };
-    on(d1, b.0, b.1, a.0) || on(d2, b.0, b.1, a.1) || on(d3, a.0, a.1, b.0) || on(d4, a.0, a.1, b.1)
+    let dist = |p: DVec2, s: (DVec2, DVec2)| super::union::segment_distance(p, s.0, s.1);
+    dist(a.0, b)
+        .min(dist(a.1, b))
+        .min(dist(b.0, a))
+        .min(dist(b.1, a))
+        <= MEET_EPS
 }
 
 /// The first crossing of any two lines (or a line and a periodic copy of any line) on any
@@ -247,7 +256,10 @@ pub fn first_crossing(
                         continue;
                     }
                     if segments_meet(*sa, (sb.0 + sh, sb.1 + sh)) {
-                        return Some(Crossing { layer: i, lines: (a, b) });
+                        return Some(Crossing {
+                            layer: i,
+                            lines: (a, b),
+                        });
                     }
                 }
             }

@@ -183,7 +183,11 @@ impl Ramp {
         }
         let pts = t
             .split(',')
-            .map(|p| p.trim().parse::<f64>().map_err(|_| ParamError::new(name, s, allowed)))
+            .map(|p| {
+                p.trim()
+                    .parse::<f64>()
+                    .map_err(|_| ParamError::new(name, s, allowed))
+            })
             .collect::<Result<Vec<f64>, _>>()?;
         Self::from_points(pts, name)
     }
@@ -236,7 +240,11 @@ impl Ramp {
     /// Text form, as parsed.
     pub fn text(&self) -> String {
         match self {
-            Ramp::Points(p) => p.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(","),
+            Ramp::Points(p) => p
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(","),
             Ramp::Bell(None) => "bell".into(),
             Ramp::Bell(Some(m)) => format!("bell:{m}"),
         }
@@ -332,20 +340,26 @@ impl LoftParams {
             ));
         }
         if self.sites == 0 || self.sites > MAX_SITES {
-            return Err(ParamError::new(&n("sites"), self.sites, &format!("1..={MAX_SITES}")));
+            return Err(ParamError::new(
+                &n("sites"),
+                self.sites,
+                &format!("1..={MAX_SITES}"),
+            ));
         }
         let lines = self.line_count();
         if lines * self.sites > MAX_SITES_PER_LAYER {
             return Err(ParamError::new(
                 &n("sites"),
                 self.sites,
-                &format!(
-                    "at most {MAX_SITES_PER_LAYER} sites per layer ({lines} lines x sites)"
-                ),
+                &format!("at most {MAX_SITES_PER_LAYER} sites per layer ({lines} lines x sites)"),
             ));
         }
         if self.layers < 2 || self.layers > MAX_LAYERS {
-            return Err(ParamError::new(&n("layers"), self.layers, &format!("2..={MAX_LAYERS}")));
+            return Err(ParamError::new(
+                &n("layers"),
+                self.layers,
+                &format!("2..={MAX_LAYERS}"),
+            ));
         }
         if !(self.length.is_finite() && self.length > 0.0 && self.length <= MAX_LENGTH) {
             return Err(ParamError::number(
@@ -355,7 +369,11 @@ impl LoftParams {
             ));
         }
         if !(self.offset.is_finite() && (0.0..1.0).contains(&self.offset)) {
-            return Err(ParamError::number(&n("offset"), self.offset, "0 <= offset < 1"));
+            return Err(ParamError::number(
+                &n("offset"),
+                self.offset,
+                "0 <= offset < 1",
+            ));
         }
         if !(self.rotation_deg.is_finite() && self.rotation_deg.abs() <= 360.0) {
             return Err(ParamError::number(
@@ -443,14 +461,63 @@ mod tests {
         let ok = LoftParams::default();
         ok.validate("--").unwrap();
         for (p, key) in [
-            (LoftParams { cells: 0, ..ok.clone() }, "--cells"),
-            (LoftParams { cells: 3, ..ok.clone() }, "--cells"),
-            (LoftParams { sites: 0, ..ok.clone() }, "--sites"),
-            (LoftParams { layers: 1, ..ok.clone() }, "--layers"),
-            (LoftParams { layers: 1_000_000, ..ok.clone() }, "--layers"),
-            (LoftParams { length: -1.0, ..ok.clone() }, "--length"),
-            (LoftParams { offset: 1.0, ..ok.clone() }, "--offset"),
-            (LoftParams { pattern: Pattern::Twill, cells: 6, ..ok.clone() }, "--cells"),
+            (
+                LoftParams {
+                    cells: 0,
+                    ..ok.clone()
+                },
+                "--cells",
+            ),
+            (
+                LoftParams {
+                    cells: 3,
+                    ..ok.clone()
+                },
+                "--cells",
+            ),
+            (
+                LoftParams {
+                    sites: 0,
+                    ..ok.clone()
+                },
+                "--sites",
+            ),
+            (
+                LoftParams {
+                    layers: 1,
+                    ..ok.clone()
+                },
+                "--layers",
+            ),
+            (
+                LoftParams {
+                    layers: 1_000_000,
+                    ..ok.clone()
+                },
+                "--layers",
+            ),
+            (
+                LoftParams {
+                    length: -1.0,
+                    ..ok.clone()
+                },
+                "--length",
+            ),
+            (
+                LoftParams {
+                    offset: 1.0,
+                    ..ok.clone()
+                },
+                "--offset",
+            ),
+            (
+                LoftParams {
+                    pattern: Pattern::Twill,
+                    cells: 6,
+                    ..ok.clone()
+                },
+                "--cells",
+            ),
         ] {
             let e = p.validate("--").unwrap_err().to_string();
             assert!(e.starts_with(key), "{e}");

@@ -70,7 +70,13 @@ pub fn preview_svg(loft: &Loft) -> String {
                 for r in poly.rings() {
                     for (j, &p) in r.iter().enumerate() {
                         let (x, y) = at(p);
-                        let _ = write!(d, "{}{} {} ", if j == 0 { "M" } else { "L" }, num(x), num(y));
+                        let _ = write!(
+                            d,
+                            "{}{} {} ",
+                            if j == 0 { "M" } else { "L" },
+                            num(x),
+                            num(y)
+                        );
                     }
                     d.push_str("Z ");
                 }
@@ -141,7 +147,13 @@ pub fn preview_svg(loft: &Loft) -> String {
 
 /// A path on the annotation layer (never cut).
 pub fn note_path(points: Vec<DVec2>, closed: bool) -> PathItem {
-    PathItem::sheet(Operation::Annotation, points, closed, false, LineStyle::Solid)
+    PathItem::sheet(
+        Operation::Annotation,
+        points,
+        closed,
+        false,
+        LineStyle::Solid,
+    )
 }
 
 /// A text on the annotation layer.

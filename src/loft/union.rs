@@ -95,9 +95,11 @@ fn from_shapes(shapes: Vec<Vec<Vec<[f64; 2]>>>) -> Vec<Polygon> {
     let mut out: Vec<Polygon> = shapes
         .into_iter()
         .filter_map(|shape| {
-            let mut rings = shape
-                .into_iter()
-                .map(|r| r.into_iter().map(|p| DVec2::new(p[0], p[1])).collect::<Vec<_>>());
+            let mut rings = shape.into_iter().map(|r| {
+                r.into_iter()
+                    .map(|p| DVec2::new(p[0], p[1]))
+                    .collect::<Vec<_>>()
+            });
             let outer = rings.next()?;
             Some(Polygon {
                 outer,
@@ -116,7 +118,10 @@ fn from_shapes(shapes: Vec<Vec<Vec<[f64; 2]>>>) -> Vec<Polygon> {
 }
 
 fn low_point(p: &Polygon) -> f64 {
-    p.outer.iter().map(|q| q.x + 1e3 * q.y).fold(f64::INFINITY, f64::min)
+    p.outer
+        .iter()
+        .map(|q| q.x + 1e3 * q.y)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The union of convex cells (counter-clockwise polygons).
@@ -138,7 +143,9 @@ pub fn union(cells: &[&Vec<DVec2>]) -> Vec<Polygon> {
 /// The intersection of two polygon sets.
 pub fn intersection(a: &[Polygon], b: &[Polygon]) -> Vec<Polygon> {
     let rings = |s: &[Polygon]| -> Vec<Vec<[f64; 2]>> {
-        s.iter().flat_map(|p| p.rings().map(|r| to_ring(r))).collect()
+        s.iter()
+            .flat_map(|p| p.rings().map(|r| to_ring(r)))
+            .collect()
     };
     let (ra, rb) = (rings(a), rings(b));
     if ra.is_empty() || rb.is_empty() {

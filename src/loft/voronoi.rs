@@ -160,8 +160,12 @@ pub fn decompose(sites: &[(usize, DVec2)]) -> Result<LayerCells, VoronoiError> {
 pub fn clip_to_domain(poly: &[DVec2]) -> Vec<DVec2> {
     let mut out: Vec<DVec2> = poly.to_vec();
     // (axis, bound, keep when coordinate <= bound (true) or >= bound (false))
-    for (axis, bound, below) in [(0, 1.0, true), (0, -1.0, false), (1, 1.0, true), (1, -1.0, false)]
-    {
+    for (axis, bound, below) in [
+        (0, 1.0, true),
+        (0, -1.0, false),
+        (1, 1.0, true),
+        (1, -1.0, false),
+    ] {
         if out.is_empty() {
             break;
         }
@@ -194,7 +198,11 @@ pub fn clip_to_domain(poly: &[DVec2]) -> Vec<DVec2> {
 }
 
 fn crossing(a: DVec2, b: DVec2, axis: usize, bound: f64) -> DVec2 {
-    let (p, q) = if (a.x, a.y) <= (b.x, b.y) { (a, b) } else { (b, a) };
+    let (p, q) = if (a.x, a.y) <= (b.x, b.y) {
+        (a, b)
+    } else {
+        (b, a)
+    };
     let (pc, qc) = if axis == 0 { (p.x, q.x) } else { (p.y, q.y) };
     let t = (bound - pc) / (qc - pc);
     let r = p + (q - p) * t;
