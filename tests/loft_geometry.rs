@@ -184,10 +184,7 @@ fn the_bottom_layer_is_the_top_layer_turned_90_degrees() {
     let c0 = l.lines[0].centre;
     for &(_, s) in &top {
         let want = turn_about(c0, s);
-        assert!(
-            bottom.iter().any(|&(_, b)| apart(b, want) < 1e-12),
-            "{s}"
-        );
+        assert!(bottom.iter().any(|&(_, b)| apart(b, want) < 1e-12), "{s}");
     }
     // The tiles: each top cross-section, turned, is a bottom tile's cross-section moved by
     // whole periods.

@@ -557,10 +557,9 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
     );
     let spacing = p.spacing() * p.mm();
     let steps = [
-        format!(
-            "1. Cut every sheet. Each slice is etched T<tile>-L<layer>; the etched face goes UP \
+        "1. Cut every sheet. Each slice is etched T<tile>-L<layer>; the etched face goes UP \
              (a label that reads mirrored: turn the slice over)."
-        ),
+            .to_string(),
         format!(
             "2. Per tile: stand two {} mm rods upright at the holes' spacing (plan below), {:.0} \
              mm long or more.",
