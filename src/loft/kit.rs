@@ -209,12 +209,12 @@ pub fn slices(loft: &Loft, rods: &[Rods], o: &KitOptions) -> Vec<Slice> {
     let mm = loft.params.mm();
     let r = hole_radius(o);
     let mut out = Vec::new();
-    for t in 0..loft.lines.len() {
+    for (t, tile_rods) in rods.iter().enumerate().take(loft.lines.len()) {
         for (i, layer) in loft.layers.iter().enumerate() {
             let n = layer.tiles[t].len();
             for (k, poly) in layer.tiles[t].iter().enumerate() {
                 let polygon = poly.map(|q| q * mm);
-                let holes = rods[t]
+                let holes = tile_rods
                     .at
                     .is_some_and(|at| at.iter().all(|&c| hole_fits(&polygon, c, r, o.margin_mm)));
                 let piece = if n > 1 {

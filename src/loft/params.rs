@@ -329,7 +329,7 @@ impl LoftParams {
     pub fn validate(&self, prefix: &str) -> Result<(), ParamError> {
         let n = |k: &str| format!("{prefix}{k}");
         let period = self.pattern.period();
-        if self.cells == 0 || self.cells > MAX_CELLS || self.cells % period != 0 {
+        if self.cells == 0 || self.cells > MAX_CELLS || !self.cells.is_multiple_of(period) {
             return Err(ParamError::new(
                 &n("cells"),
                 self.cells,

@@ -19,7 +19,7 @@ const GAP_PX: f64 = 24.0;
 /// A colour per line: hues spread by the golden angle, horizontal lines warm, vertical cool.
 pub fn line_colour(line: usize, horizontal: bool) -> String {
     let h = (line as f64 * 137.508).rem_euclid(60.0) + if horizontal { 0.0 } else { 180.0 };
-    let (s, l) = (0.55, if line % 2 == 0 { 0.62 } else { 0.5 });
+    let (s, l) = (0.55, if line.is_multiple_of(2) { 0.62 } else { 0.5 });
     let c = (1.0 - (2.0 * l - 1.0f64).abs()) * s;
     let x = c * (1.0 - ((h / 60.0).rem_euclid(2.0) - 1.0).abs());
     let m = l - c / 2.0;
