@@ -1,7 +1,7 @@
 //! `wovenfold loft`: Delaunay-loft woven tiles (the thesis) to a kit folder: `layers.json`,
 //! `layers-preview.svg`, one mesh per tile (`tiles/tile-NN.obj|stl`), the stacked-slice cut
-//! sheets (`sheet-NN.svg`), the stacking guide (`stacking-guide.svg`, first page of
-//! `sheets.pdf`) and `summary.json`. The same runs for a job's `[loft]` section.
+//! sheets (`sheet-NN.svg`, `sheets.pdf`), the stacking guide (`stacking-guide.svg` and
+//! `stacking-guide.pdf`) and `summary.json`. The same runs for a job's `[loft]` section.
 
 use super::{CliError, CliResult};
 use clap::Args;
@@ -181,7 +181,11 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
         out.add(&name, bytes);
         files.push(name);
     };
-    add(out, "layers.json".into(), loft::json::layers_text(&loft).into_bytes());
+    add(
+        out,
+        "layers.json".into(),
+        loft::json::layers_text(&loft).into_bytes(),
+    );
     add(
         out,
         "layers-preview.svg".into(),
@@ -199,11 +203,22 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
     if let Some(opts) = &req.kit {
         let kit = make_kit(&loft, opts).map_err(|e| kit_error(e, &req.prefix))?;
         for (i, s) in kit.svgs.iter().enumerate() {
-            add(out, format!("sheet-{:02}.svg", i + 1), s.clone().into_bytes());
+            add(
+                out,
+                format!("sheet-{:02}.svg", i + 1),
+                s.clone().into_bytes(),
+            );
         }
-        add(out, "stacking-guide.svg".into(), kit.guide_svg.clone().into_bytes());
+        add(
+            out,
+            "stacking-guide.svg".into(),
+            kit.guide_svg.clone().into_bytes(),
+        );
         if let Some(pdf) = &kit.pdf {
             add(out, "sheets.pdf".into(), pdf.clone());
+        }
+        if let Some(pdf) = &kit.guide_pdf {
+            add(out, "stacking-guide.pdf".into(), pdf.clone());
         }
         kit_json = kit.report;
     }
@@ -367,9 +382,7 @@ pub fn build_job(
         code: e.code,
         message: format!("{source}: {}", e.message),
     };
-    let params = section
-        .params()
-        .map_err(|e| in_job(CliError::input(e)))?;
+    let params = section.params().map_err(|e| in_job(CliError::input(e)))?;
     let formats = parse_formats(&section.formats, "loft.formats").map_err(in_job)?;
     let kit = section.sheets.then(|| KitOptions {
         material: {

@@ -10,9 +10,9 @@
 //! piece of a disconnected layer) is flagged: it is placed on the etched outline of itself
 //! that the slice below it carries (every slice carries its upper neighbours' outlines).
 
+use super::Loft;
 use super::render::{note_path, note_text, page};
 use super::union::{self, Polygon};
-use super::Loft;
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use crate::sheets::kerf::{self, Outline};
 use crate::sheets::material::{Catalogue, MaterialError};
@@ -38,6 +38,9 @@ const CAP_EM: f64 = 0.7;
 /// nester: hundreds of small slices pack nearly as tightly in shelves, in milliseconds (see
 /// `docs/loft.md` for the measurements).
 pub const SHELF_PACK_ABOVE: usize = 200;
+/// The outline of the slice above is etched only where it runs at least this far (mm) inside
+/// the slice: closer to the edge it would only double the cut line.
+pub const ETCH_INSET_MM: f64 = 1.0;
 /// Spacing between parts on the sheet (mm).
 pub const PART_SPACING_MM: f64 = nest::DEFAULT_SPACING_MM;
 
@@ -135,8 +138,10 @@ pub struct LoftKit {
     pub svgs: Vec<String>,
     /// The stacking guide as SVG.
     pub guide_svg: String,
-    /// The guide page and the sheets as one PDF.
+    /// The sheets as one PDF.
     pub pdf: Option<Vec<u8>>,
+    /// The stacking guide as a one-page PDF (printed in black: the print profile).
+    pub guide_pdf: Option<Vec<u8>>,
     /// The report (JSON).
     pub report: serde_json::Value,
 }
@@ -186,7 +191,11 @@ pub fn rods(loft: &Loft, o: &KitOptions) -> Vec<Rods> {
 }
 
 fn order(a: DVec2, b: DVec2) -> [DVec2; 2] {
-    if (a.x, a.y) <= (b.x, b.y) { [a, b] } else { [b, a] }
+    if (a.x, a.y) <= (b.x, b.y) {
+        [a, b]
+    } else {
+        [b, a]
+    }
 }
 
 /// True when a hole of radius `r` at `c` lies inside `p` with `margin` to spare (1 um
@@ -200,14 +209,14 @@ pub fn slices(loft: &Loft, rods: &[Rods], o: &KitOptions) -> Vec<Slice> {
     let mm = loft.params.mm();
     let r = hole_radius(o);
     let mut out = Vec::new();
-    for t in 0..loft.lines.len() {
+    for (t, tile_rods) in rods.iter().enumerate().take(loft.lines.len()) {
         for (i, layer) in loft.layers.iter().enumerate() {
             let n = layer.tiles[t].len();
             for (k, poly) in layer.tiles[t].iter().enumerate() {
                 let polygon = poly.map(|q| q * mm);
-                let holes = rods[t].at.is_some_and(|at| {
-                    at.iter().all(|&c| hole_fits(&polygon, c, r, o.margin_mm))
-                });
+                let holes = tile_rods
+                    .at
+                    .is_some_and(|at| at.iter().all(|&c| hole_fits(&polygon, c, r, o.margin_mm)));
                 let piece = if n > 1 {
                     ((b'a' + (k % 26) as u8) as char).to_string()
                 } else {
@@ -229,8 +238,8 @@ pub fn slices(loft: &Loft, rods: &[Rods], o: &KitOptions) -> Vec<Slice> {
 
 /// A circle as a counter-clockwise polygon (chords within [`CIRCLE_SAGITTA_MM`]).
 pub fn circle(c: DVec2, r: f64) -> Vec<DVec2> {
-    let n = ((std::f64::consts::PI / (1.0 - CIRCLE_SAGITTA_MM / r).clamp(-1.0, 1.0).acos())
-        .ceil() as usize)
+    let n = ((std::f64::consts::PI / (1.0 - CIRCLE_SAGITTA_MM / r).clamp(-1.0, 1.0).acos()).ceil()
+        as usize)
         .clamp(12, 256);
     (0..n)
         .map(|i| c + DVec2::from_angle(i as f64 / n as f64 * std::f64::consts::TAU) * r)
@@ -240,13 +249,10 @@ pub fn circle(c: DVec2, r: f64) -> Vec<DVec2> {
 /// The label spot of a slice: the grid point with the most room (distance to the edge and to
 /// the holes), and the text size that fits there.
 fn label_spot(s: &Slice, holes: &[DVec2], r: f64) -> (DVec2, f64) {
-    let (lo, hi) = s
-        .polygon
-        .outer
-        .iter()
-        .fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(a, b), &p| {
-            (a.min(p), b.max(p))
-        });
+    let (lo, hi) = s.polygon.outer.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(a, b), &p| (a.min(p), b.max(p)),
+    );
     let step = ((hi - lo).max_element() / 24.0).max(0.2);
     let mut best = (f64::NEG_INFINITY, (lo + hi) * 0.5);
     let mut y = lo.y + 0.5 * step;
@@ -289,8 +295,12 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     let sheet = cat.sheet(&o.sheet)?;
     let profile = cat.profile(&o.profile)?.clone();
     let thickness = match o.thickness_mm {
-        Some(t) if !(t.is_finite() && t > 0.0 && t <= crate::sheets::material::MAX_THICKNESS_MM) => {
-            return Err(ParamError::number("thickness_mm", t, "0 < thickness_mm <= 50 (mm)").into());
+        Some(t)
+            if !(t.is_finite() && t > 0.0 && t <= crate::sheets::material::MAX_THICKNESS_MM) =>
+        {
+            return Err(
+                ParamError::number("thickness_mm", t, "0 < thickness_mm <= 50 (mm)").into(),
+            );
         }
         Some(t) => t,
         None => material.thickness_mm,
@@ -336,7 +346,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
                     let mut run: Vec<DVec2> = Vec::new();
                     for j in 0..=ring.len() {
                         let p = ring[j % ring.len()];
-                        if s.polygon.contains(p) && s.polygon.boundary_distance(p) > 0.2 {
+                        if s.polygon.contains(p) && s.polygon.boundary_distance(p) > ETCH_INSET_MM {
                             run.push(p);
                         } else {
                             if run.len() >= 2 {
@@ -447,13 +457,27 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     }
     let guide = guide_page(loft, &rods, &slices, o, thickness);
     let svgs: Vec<String> = pages.iter().map(|d| svg::write_svg(d, &profile)).collect();
-    let guide_svg = svg::write_svg(&guide, &profile);
+    let print = cat
+        .profile("print")
+        .ok()
+        .cloned()
+        .unwrap_or_else(|| profile.clone());
+    let guide_svg = svg::write_svg(&guide, &print);
+    let guide_pdf = o.pdf.then(|| {
+        let colours = |op: Operation| hex_rgb(print.colour(op));
+        pdf::write_pdf_with(
+            std::slice::from_ref(&guide),
+            &pdf::PdfOptions {
+                colours: &colours,
+                stroke_mm: print.stroke_mm,
+                legend: false,
+            },
+        )
+    });
     let pdf = o.pdf.then(|| {
         let colours = |op: Operation| hex_rgb(profile.colour(op));
-        let mut all = vec![guide.clone()];
-        all.extend(pages.iter().cloned());
         pdf::write_pdf_with(
-            &all,
+            &pages,
             &pdf::PdfOptions {
                 colours: &colours,
                 stroke_mm: profile.stroke_mm,
@@ -496,6 +520,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
         svgs,
         guide_svg,
         pdf,
+        guide_pdf,
         report,
     })
 }
@@ -511,10 +536,12 @@ fn put(d: &mut Drawing, y: &mut f64, size: f64, text: &str) {
 fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f64) -> Drawing {
     let p = &loft.params;
     let (w, h) = (210.0, 297.0);
-    let mut d = page(w, h, "wovenfold loft: stacking guide", "guide");
+    let mut d = page(w, h, "wovenfold loft: stacking guide", "print");
     let mut y = 18.0;
     put(&mut d, &mut y, 6.0, "Stacking guide");
-    put(&mut d, &mut y,
+    put(
+        &mut d,
+        &mut y,
         3.2,
         &format!(
             "{} {}x{}, {} layers, {} sites per line, length {} L (case {}), ramp {}, {} tiles",
@@ -531,10 +558,9 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
     );
     let spacing = p.spacing() * p.mm();
     let steps = [
-        format!(
-            "1. Cut every sheet. Each slice is etched T<tile>-L<layer>; the etched face goes UP \
+        "1. Cut every sheet. Each slice is etched T<tile>-L<layer>; the etched face goes UP \
              (a label that reads mirrored: turn the slice over)."
-        ),
+            .to_string(),
         format!(
             "2. Per tile: stand two {} mm rods upright at the holes' spacing (plan below), {:.0} \
              mm long or more.",
@@ -576,8 +602,10 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
     let mm = p.mm();
     for (ti, line) in loft.lines.iter().enumerate() {
         for poly in &loft.layers[0].tiles[ti] {
-            d.paths
-                .push(note_path(poly.outer.iter().map(|&q| at(q * mm)).collect(), true));
+            d.paths.push(note_path(
+                poly.outer.iter().map(|&q| at(q * mm)).collect(),
+                true,
+            ));
         }
         let c = at(line.centre * mm);
         d.texts.push(TextItem {
@@ -586,12 +614,18 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
         });
         if let Some(r) = rods[ti].at {
             for q in r {
-                d.paths.push(note_path(circle(at(q), (0.5 * o.rod_mm * k).max(0.6)), true));
+                d.paths.push(note_path(
+                    circle(at(q), (0.5 * o.rod_mm * k).max(0.6)),
+                    true,
+                ));
             }
         }
     }
-    y = oy + (0.5 + 0.2) * size * k + 8.0;
-    put(&mut d, &mut y,
+    // The plan reaches 0.2 of the domain beyond every edge (tiles overhang it).
+    y = oy + (0.5 + 0.7) * size * k + 8.0;
+    put(
+        &mut d,
+        &mut y,
         3.0,
         "Plan seen from above (top layer; dashed: the domain square). Rod centres, x and z in mm:",
     );
