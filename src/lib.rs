@@ -19,6 +19,10 @@
 //! - [`text`]: text input normalisation (byte order mark, line endings) for the parsers.
 //! - [`weave`]: weave patterns, the hang-together test and the planar, cylinder and
 //!   height-field layouts (consumers of tiles).
+//! - [`assembly`]: the assembly instructions (`assembly.pdf`: cover, folding, pattern map,
+//!   steps, magnets), a consumer of weave layouts, nets and sheets, drawn with [`render`].
+//! - [`render`]: every picture the tool draws (placed tiles with hidden surfaces removed,
+//!   the documentation figures), as SVG, PNG and PDF.
 //!
 //! ## Conventions (units, orientation, tolerances)
 //!
@@ -33,20 +37,24 @@
 //!   its value. Exact predicates (the `robust` crate) are used where a sign decides topology.
 #![forbid(unsafe_code)]
 
+pub mod assembly;
 pub mod curve;
-pub mod figures;
 pub mod job;
 pub mod mesh;
 pub mod net;
 pub mod output;
 pub mod params;
 pub mod preview;
+pub mod render;
 pub mod sheets;
 pub mod text;
 pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
+
+/// The documentation figures live in [`render::figures`]; this is their earlier path.
+pub use render::figures;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

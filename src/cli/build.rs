@@ -84,7 +84,8 @@ pub fn run(c: BuildCmd) -> CliResult {
     let mut files_made: Vec<String> = Vec::new();
     let mut weave_json = serde_json::Value::Null;
     if let Some(section) = &job.weave {
-        let r = super::weave::build_job(&job, section, &tile, &c.out, &mut out).map_err(|e| {
+        let name = super::assembly::job_name(&job, c.job.as_deref());
+        let r = super::weave::build_job(&job, section, &tile, &c.out, &mut out, &name).map_err(|e| {
             CliError {
                 code: e.code,
                 message: format!("{source}: {}", e.message),
@@ -95,6 +96,7 @@ pub fn run(c: BuildCmd) -> CliResult {
         sheets_json = r.sheets;
         files_made.extend(r.files);
     } else if job.net.enabled {
+        let mut report = None;
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
         let u = unfold::unfold(&mesh, &job.unfold_options()).map_err(|e| in_job(&e))?;
         if u.overlaps > 0 {
@@ -139,7 +141,26 @@ pub fn run(c: BuildCmd) -> CliResult {
                 .map_err(|e| in_job(&job_sheets_error(e)))?;
             files_made.extend(super::sheets::add_files(&mut out, &c.out, &files));
             sheets_json = wovenfold::sheets::kit::report_json(&files);
+            report = Some(files.report);
         }
+        // The folding guide of the one tile.
+        let guide = super::assembly::TypeNet {
+            label: "tile".into(),
+            net: u.net.clone(),
+            mesh: u.mesh.clone(),
+            count: if job.sheets.enabled { job.sheets.copies } else { 1 },
+            mirror_of: None,
+        };
+        let name = super::assembly::job_name(&job, c.job.as_deref());
+        files_made.push(super::assembly::add_assembly(
+            &mut out,
+            std::path::Path::new(""),
+            &job,
+            &name,
+            None,
+            &[guide],
+            report.as_ref(),
+        ));
     }
     let mut summary = serde_json::json!({
         "job": source,

@@ -1,10 +1,12 @@
 //! Command definitions (clap derive) and dispatch.
 
 pub mod args;
+mod assembly;
 mod build;
 mod figure;
 mod pattern;
 pub mod print;
+mod render;
 mod sheets;
 mod sweep;
 mod tile;
@@ -108,6 +110,8 @@ pub enum Command {
     Pattern(pattern::PatternCmd),
     /// Lay out a weave (planar slab, cylinder, height field): assembly.obj, types, placements.
     Weave(weave::WeaveCmd),
+    /// Draw placed tiles (placements.json or an OBJ) with hidden surfaces removed: SVG or PNG.
+    Render(render::RenderCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -171,5 +175,6 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Figure(c) => figure::run(c),
         Command::Pattern(c) => pattern::run(c),
         Command::Weave(c) => weave::run(c),
+        Command::Render(c) => render::run(c),
     }
 }

@@ -177,6 +177,7 @@ pub fn build_job(
     tile: &Tile,
     dir: &Path,
     out: &mut KitWriter,
+    job_name: &str,
 ) -> Result<JobWeave, CliError> {
     use rayon::prelude::*;
     // A CSV surface is relative to the job file.
@@ -197,6 +198,7 @@ pub fn build_job(
     let mut bill = placements::bill_json(&w);
     let mut nets_json = serde_json::Value::Null;
     let mut sheets_json = serde_json::Value::Null;
+    let mut report = None;
     if job.net.enabled {
         let opts = job.unfold_options();
         bars.start("unfolding tile types", w.types.len() as u64);
@@ -211,6 +213,7 @@ pub fn build_job(
             .collect();
         bars.finish();
         let mut nets = Vec::new();
+        let mut type_nets = Vec::new();
         let mut per_type = Vec::new();
         for (k, (t, u)) in w.types.iter().zip(unfolded).enumerate() {
             let u = u.map_err(|e| CliError::failed(format!("type {}: {e}", t.label)))?;
@@ -244,6 +247,13 @@ pub fn build_job(
                 "type": t.label,
                 "summary": super::unfold::summary_json(&u, None),
             }));
+            type_nets.push(super::assembly::TypeNet {
+                label: t.label.clone(),
+                net: u.net.clone(),
+                mesh: u.mesh,
+                count: t.count,
+                mirror_of: t.mirror_of.clone(),
+            });
             nets.push((t.label.clone(), u.net, t.count));
         }
         nets_json = serde_json::Value::Array(per_type);
@@ -280,7 +290,17 @@ pub fn build_job(
             let sf = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
             files.extend(super::sheets::add_files(out, dir, &sf));
             sheets_json = wovenfold::sheets::kit::report_json(&sf);
+            report = Some(sf.report);
         }
+        files.push(super::assembly::add_assembly(
+            out,
+            dir,
+            job,
+            job_name,
+            Some(&w),
+            &type_nets,
+            report.as_ref(),
+        ));
     }
     let mut summary = summary_json(&w, &[], None);
     summary["types"] = bill;

@@ -298,6 +298,13 @@ fn finite_or(v: f64, fallback: f64) -> f64 {
 
 /// Saves the document with the print-scaling preference and a content-derived `/ID`.
 fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
+    save_deterministic(doc, document_id(&serde_json::to_vec(pages).unwrap_or_default()))
+}
+
+/// Saves a printpdf document as PDF 1.7 with `/ViewerPreferences << /PrintScaling /None >>`
+/// and the trailer `/ID` given (a hash of the input, so the bytes depend on the input only).
+/// Shared by every PDF the tool writes (cut sheets, assembly instructions).
+pub fn save_deterministic(doc: &PdfDocument, id: [u8; 16]) -> Vec<u8> {
     let opts = PdfSaveOptions::default();
     let mut warnings = Vec::new();
     let mut lo = doc.to_lopdf_document(&opts, &mut warnings);
@@ -307,7 +314,7 @@ fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
     if let Ok(cat) = lo.catalog_mut() {
         cat.set("ViewerPreferences", Object::Dictionary(vp));
     }
-    let id = Object::String(document_id(pages).to_vec(), StringFormat::Hexadecimal);
+    let id = Object::String(id.to_vec(), StringFormat::Hexadecimal);
     lo.trailer.set("ID", Object::Array(vec![id.clone(), id]));
     if opts.optimize {
         lo.compress();
@@ -318,9 +325,9 @@ fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
     out
 }
 
-/// 16 bytes identifying the input: two 64-bit FNV-1a hashes of its JSON form.
-fn document_id(pages: &[Drawing]) -> [u8; 16] {
-    let json = serde_json::to_vec(pages).unwrap_or_default();
+/// 16 bytes identifying an input: two 64-bit FNV-1a hashes of its bytes (for example its
+/// JSON form).
+pub fn document_id(json: &[u8]) -> [u8; 16] {
     let fnv = |seed: u64| {
         json.iter().fold(seed, |h, &b| {
             (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)

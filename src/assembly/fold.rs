@@ -1,0 +1,275 @@
+//! The folding page of one tile type: the net (as on the cut sheets: seam numbers, mountain
+//! and valley folds, tabs) beside the folded tile seen from two sides with the same seam
+//! numbers on its edges, and the fold order in words.
+
+use super::page::{BODY_MM, Doc, GREY, SMALL_MM};
+use super::{Kit, KitType};
+use crate::net::{FoldKind, Net};
+use crate::render::canvas::{Anchor, Canvas, Pen};
+use crate::render::paint::{MESH_RGB, Paint};
+use crate::render::picture::ratio;
+use crate::render::{Render, Scene, View};
+use glam::{DVec2, DVec3};
+
+/// Mountain folds: red, long dashes.
+pub const MOUNTAIN: Pen = Pen {
+    colour: [0.80, 0.10, 0.10],
+    width_mm: 0.35,
+    dash_mm: Some([3.0, 1.2]),
+};
+/// Valley folds: blue, short dashes.
+pub const VALLEY: Pen = Pen {
+    colour: [0.10, 0.30, 0.85],
+    width_mm: 0.35,
+    dash_mm: Some([1.0, 1.0]),
+};
+/// Face fill of the net drawing.
+const FACE_RGB: [f64; 3] = [0.97, 0.95, 0.90];
+/// Tab fill.
+const TAB_RGB: [f64; 3] = [0.85, 0.85, 0.85];
+/// Seam numbers' colour.
+const SEAM_RGB: [f64; 3] = [0.55, 0.0, 0.45];
+
+/// The 3D edge (endpoints, mm) of every seam of a net, by seam number, from the mesh the net
+/// refers to: a cut's endpoints are the face's polygon corners `k`, `k + 1`, which are the
+/// mesh face's vertices `k`, `k + 1`.
+pub fn seam_edges(mesh: &crate::mesh::Mesh, net: &Net) -> Vec<(usize, DVec3, DVec3)> {
+    let mut out: Vec<(usize, DVec3, DVec3)> = Vec::new();
+    for cut in &net.cuts {
+        if out.iter().any(|s| s.0 == cut.label) {
+            continue;
+        }
+        let Some(face) = net
+            .pieces
+            .get(cut.piece)
+            .and_then(|p| p.faces.iter().find(|f| f.face == cut.face))
+        else {
+            continue;
+        };
+        let Some(mesh_face) = mesh.faces.get(cut.face) else {
+            continue;
+        };
+        let nearest = |q: DVec2| {
+            (0..face.polygon.len())
+                .min_by(|&i, &j| {
+                    face.polygon[i]
+                        .distance(q)
+                        .total_cmp(&face.polygon[j].distance(q))
+                })
+                .unwrap_or(0)
+        };
+        let (i, j) = (nearest(cut.a), nearest(cut.b));
+        if let (Some(&va), Some(&vb)) = (mesh_face.get(i), mesh_face.get(j)) {
+            out.push((cut.label, mesh.positions[va], mesh.positions[vb]));
+        }
+    }
+    out.sort_by_key(|s| s.0);
+    out
+}
+
+/// Draws the net in `rect` (never above true size); returns the scale used.
+pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
+    let Some((lo, hi)) = net.bounds() else {
+        return 1.0;
+    };
+    let size = (hi - lo).max(DVec2::splat(1e-9));
+    let s = (rect[2] / size.x).min(rect[3] / size.y).min(1.0);
+    let off = DVec2::new(
+        rect[0] + (rect[2] - size.x * s) / 2.0,
+        rect[1] + (rect[3] - size.y * s) / 2.0,
+    );
+    let map = |p: DVec2| DVec2::new(off.x + (p.x - lo.x) * s, off.y + (hi.y - p.y) * s);
+    let thin = Pen::solid([0.0; 3], 0.3);
+    for p in &net.pieces {
+        for t in &p.tabs {
+            c.polygon(t.polygon.iter().map(|&q| map(q)).collect(), Some(TAB_RGB), Some(thin));
+        }
+        for f in &p.faces {
+            c.polygon(f.polygon.iter().map(|&q| map(q)).collect(), Some(FACE_RGB), None);
+        }
+    }
+    for cut in &net.cuts {
+        c.line(vec![map(cut.a), map(cut.b)], thin);
+    }
+    for f in &net.folds {
+        let pen = match f.kind {
+            FoldKind::Mountain => MOUNTAIN,
+            FoldKind::Valley => VALLEY,
+        };
+        c.line(vec![map(f.a), map(f.b)], pen);
+    }
+    let size_mm = (2.2 * s.sqrt()).clamp(1.8, 2.6);
+    for cut in &net.cuts {
+        let d = cut.b - cut.a;
+        let Some(t) = d.try_normalize() else { continue };
+        // Inside the face (left of a -> b in the y-up net), one text height in.
+        let m = 0.5 * (cut.a + cut.b) + t.perp() * (size_mm / s).min(4.0);
+        let q = map(m) + DVec2::new(0.0, size_mm * 0.35);
+        c.styled_text(q, size_mm, Anchor::Middle, true, SEAM_RGB, &seam_text(cut.label));
+    }
+    s
+}
+
+/// A seam number as printed ("6." and "9." so they cannot be read upside down).
+pub fn seam_text(n: usize) -> String {
+    match n {
+        6 | 9 => format!("{n}."),
+        n => n.to_string(),
+    }
+}
+
+/// The folded tile seen from `view` in `rect`, with the numbers of the seams it shows.
+fn draw_folded(c: &mut Canvas, t: &KitType, view: View, rect: [f64; 4]) {
+    let scene = Scene::from_mesh(t.mesh, &t.label, Paint::solid(MESH_RGB));
+    let r = Render::new(&scene, view);
+    let frame = r.fit(rect, 1.5);
+    r.draw(c, &frame, &|_| Some(Paint::solid(MESH_RGB)));
+    for (label, a, b) in seam_edges(t.mesh, t.net) {
+        let m = 0.5 * (a + b);
+        let q = view.project(m);
+        // Shown when the edge's midpoint is the nearest surface there.
+        let visible = r
+            .depth_at(q)
+            .is_none_or(|d| d <= view.depth(m) + 1e-6 * (1.0 + m.length()));
+        if !visible {
+            continue;
+        }
+        let p = frame.map(m);
+        c.line(vec![frame.map(a), frame.map(b)], Pen::solid(SEAM_RGB, 0.5));
+        c.polygon(
+            crate::render::shapes::circle(p, 1.9),
+            Some([1.0; 3]),
+            Some(Pen::solid(SEAM_RGB, 0.25)),
+        );
+        c.styled_text(
+            p + DVec2::new(0.0, 0.8),
+            2.2,
+            Anchor::Middle,
+            true,
+            SEAM_RGB,
+            &seam_text(label),
+        );
+    }
+}
+
+/// Adds the folding page of type `t`.
+pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
+    let left = doc.left();
+    let width = doc.content_width();
+    let copies = if t.count == 1 {
+        "1 copy".to_string()
+    } else {
+        format!("{} copies", t.count)
+    };
+    let heading = if kit.weave.is_some() {
+        format!("Folding tile {} ({copies})", t.label)
+    } else {
+        format!("Folding the tile ({copies})")
+    };
+    let (c, y0) = doc.page(&heading);
+    let net_w = width * 0.58;
+    let net_h = 125.0;
+    let s = draw_net(c, t.net, [left, y0, net_w, net_h]);
+    c.text(
+        DVec2::new(left, y0 + net_h + 4.0),
+        SMALL_MM,
+        Anchor::Start,
+        &format!("The net, printed side up, scale {}", ratio(s)),
+    );
+    let x1 = left + net_w + 4.0;
+    let w1 = width - net_w - 4.0;
+    let h1 = (net_h - 10.0) / 2.0;
+    draw_folded(c, t, View::iso(), [x1, y0, w1, h1]);
+    c.text(DVec2::new(x1 + w1 / 2.0, y0 + h1 + 3.0), SMALL_MM, Anchor::Middle, "folded, seen from the front");
+    let back = View::new(DVec3::new(-1.0, 1.0, -0.8)).expect("valid");
+    draw_folded(c, t, back, [x1, y0 + h1 + 8.0, w1, h1]);
+    c.text(DVec2::new(x1 + w1 / 2.0, y0 + 2.0 * h1 + 11.0), SMALL_MM, Anchor::Middle, "folded, seen from behind and below");
+    // Legend.
+    let mut y = y0 + net_h + 10.0;
+    let mut x = left;
+    for (pen, name) in [
+        (MOUNTAIN, "mountain fold: the crease points up, towards you"),
+        (VALLEY, "valley fold: the crease points down, away from you"),
+    ] {
+        c.line(vec![DVec2::new(x, y - 1.0), DVec2::new(x + 9.0, y - 1.0)], pen);
+        c.text(DVec2::new(x + 11.0, y), SMALL_MM, Anchor::Start, name);
+        x += width / 2.0;
+    }
+    y += 5.0;
+    c.rect([left, y - 2.6, 6.0, 3.2], Some(TAB_RGB), Some(Pen::solid([0.0; 3], 0.3)));
+    c.text(DVec2::new(left + 8.0, y), SMALL_MM, Anchor::Start, "glue tab");
+    c.styled_text(DVec2::new(left + width / 2.0 + 4.5, y), SMALL_MM, Anchor::Middle, true, SEAM_RGB, "7");
+    c.text(
+        DVec2::new(left + width / 2.0 + 11.0, y),
+        SMALL_MM,
+        Anchor::Start,
+        "seam number, printed on both edges that meet",
+    );
+    y += 8.0;
+    // The fold order.
+    let mut seams: Vec<(usize, f64)> = Vec::new();
+    for cut in &t.net.cuts {
+        if !seams.iter().any(|s| s.0 == cut.label) {
+            seams.push((cut.label, cut.a.distance(cut.b)));
+        }
+    }
+    seams.sort_by_key(|s| s.0);
+    let mountains = t.net.folds.iter().filter(|f| f.kind == FoldKind::Mountain).count();
+    let valleys = t.net.folds.len() - mountains;
+    let pieces = t.net.pieces.len();
+    let sheets = if t.sheets.is_empty() {
+        String::new()
+    } else {
+        format!(" (cut sheets {})", super::cover::ranges(&t.sheets))
+    };
+    let last = seams.last().map(|s| s.0).unwrap_or(0);
+    let order: Vec<String> = seams.iter().map(|s| seam_text(s.0)).collect();
+    let mut steps = vec![
+        format!(
+            "Cut out the parts labelled {} #1 to {} #{}{sheets}; each tile is {} piece{}.",
+            t.label,
+            t.label,
+            t.count.max(1),
+            pieces,
+            if pieces == 1 { "" } else { "s" }
+        ),
+        format!(
+            "Crease every fold before gluing, printed side up: {mountains} mountain folds (red, \
+             long dashes) and {valleys} valley folds (blue, short dashes). Fold each one \
+             fully, then open it half way."
+        ),
+        format!(
+            "Glue the seams in this order: {}. Each tab sits on one side of a seam; put glue on \
+             the tab and press it under the edge that carries the same number, from inside.",
+            order.join(", ")
+        ),
+        format!(
+            "Seam {} closes the tile: glue it last and hold it for a minute from outside.{}",
+            seam_text(last),
+            if kit.weave.is_some() {
+                " Glue the magnets into their pockets before closing (see the magnet page)."
+            } else {
+                ""
+            }
+        ),
+    ];
+    if let Some(m) = &t.mirror_of {
+        steps.push(format!(
+            "This type is the mirror image of type {m}: its net is the mirror image too; do not \
+             mix the two piles."
+        ));
+    }
+    c.styled_text(DVec2::new(left, y), BODY_MM, Anchor::Start, true, [0.0; 3], "Fold order");
+    y += BODY_MM * 1.6;
+    for (i, s) in steps.iter().enumerate() {
+        c.styled_text(DVec2::new(left, y), BODY_MM * 0.9, Anchor::Start, true, [0.0; 3], &format!("{}.", i + 1));
+        y = c.paragraph(DVec2::new(left + 6.0, y), BODY_MM * 0.9, width - 6.0, s) + 1.0;
+    }
+    y += 2.0;
+    let lengths: Vec<String> = seams
+        .iter()
+        .map(|(n, l)| format!("{}: {:.0} mm", seam_text(*n), l))
+        .collect();
+    c.styled_text(DVec2::new(left, y), SMALL_MM, Anchor::Start, true, GREY, "Seam lengths");
+    c.paragraph(DVec2::new(left + 24.0, y), SMALL_MM, width - 24.0, &lengths.join("   "));
+}

@@ -1,0 +1,129 @@
+//! `build`'s assembly instructions: gathers what `assembly.pdf` is made from (the weave, the
+//! net and mesh of each type, the sheet numbers its parts were cut from) and adds the PDF to
+//! the kit.
+
+use std::path::Path;
+use wovenfold::assembly::{Kit, KitType, Paper, assembly_pdf};
+use wovenfold::job::Job;
+use wovenfold::mesh::Mesh;
+use wovenfold::net::Net;
+use wovenfold::output::KitWriter;
+use wovenfold::sheets::compose::ComposeReport;
+use wovenfold::weave::Weave;
+
+/// One type's net and mesh, with its label and count.
+pub struct TypeNet {
+    /// The label (the sheets' part label prefix).
+    pub label: String,
+    /// The net.
+    pub net: Net,
+    /// The mesh the net refers to.
+    pub mesh: Mesh,
+    /// Copies.
+    pub count: usize,
+    /// Mirror of another type.
+    pub mirror_of: Option<String>,
+}
+
+/// The sheet numbers (1-based, sorted, distinct) the parts of tile `label` went to.
+fn sheets_of(report: Option<&ComposeReport>, label: &str) -> Vec<usize> {
+    let mut v: Vec<usize> = report
+        .map(|r| {
+            r.parts
+                .iter()
+                .filter(|p| p.tile == label)
+                .map(|p| p.sheet + 1)
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort_unstable();
+    v.dedup();
+    v
+}
+
+/// The job's name as printed: its file name, or "default job".
+pub fn job_name(job: &Job, source: Option<&Path>) -> String {
+    let _ = job;
+    match source {
+        Some(p) => format!(
+            "job {}",
+            p.file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_else(|| p.display().to_string())
+        ),
+        None => "default job (wovenfold build)".to_string(),
+    }
+}
+
+/// Adds `assembly.pdf` to the kit in `dir`.
+pub fn add_assembly(
+    out: &mut KitWriter,
+    dir: &Path,
+    job: &Job,
+    job_name: &str,
+    weave: Option<&Weave>,
+    types: &[TypeNet],
+    report: Option<&ComposeReport>,
+) -> String {
+    let p = job
+        .tile_params()
+        .unwrap_or_else(|_| wovenfold::TileParams::default());
+    let smooth = if p.smoothing.rounds == 0 {
+        "unsmoothed".to_string()
+    } else {
+        format!("{} x{}", p.smoothing.scheme, p.smoothing.rounds)
+    };
+    let tile_line = format!("tile a={} b={} {smooth}, cell {} mm", p.a, p.b, p.size_mm);
+    let mut lines = vec![tile_line.clone()];
+    let mut params = tile_line;
+    if let Some(w) = weave {
+        let grid = format!(
+            "{} layout, pattern {}, {} x {} cells (columns x rows), {} tiles",
+            w.spec.layout.name(),
+            w.spec.pattern.spec,
+            w.spec.cols,
+            w.spec.rows,
+            w.tiles.len()
+        );
+        params = format!(
+            "{params}; {} {} {}x{}",
+            w.spec.layout.name(),
+            w.spec.pattern.spec,
+            w.spec.cols,
+            w.spec.rows
+        );
+        lines.push(grid);
+        if let Some(r) = w.radius_mm {
+            lines.push(format!(
+                "radius {r} mm (axis to cell centres), radial depth {} mm",
+                w.thickness_mm
+            ));
+        }
+    }
+    lines.push(format!(
+        "material {}, sheets {}, profile {}",
+        job.sheets.material, job.sheets.sheet, job.sheets.profile
+    ));
+    let kit = Kit {
+        job: job_name.to_string(),
+        params,
+        params_lines: lines,
+        paper: Paper::for_sheet(&job.sheets.sheet),
+        material: job.sheets.material.clone(),
+        weave,
+        types: types
+            .iter()
+            .map(|t| KitType {
+                label: t.label.clone(),
+                mesh: &t.mesh,
+                net: &t.net,
+                count: t.count,
+                sheets: sheets_of(report, &t.label),
+                mirror_of: t.mirror_of.clone(),
+            })
+            .collect(),
+        magnets: None,
+    };
+    out.add(dir.join("assembly.pdf"), assembly_pdf(&kit));
+    "assembly.pdf".to_string()
+}
