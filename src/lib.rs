@@ -37,7 +37,6 @@
 //!   its value. Exact predicates (the `robust` crate) are used where a sign decides topology.
 #![forbid(unsafe_code)]
 
-pub mod assembly;
 pub mod curve;
 pub mod job;
 pub mod mesh;
@@ -52,6 +51,7 @@ pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
+pub mod assembly;
 
 /// The documentation figures live in [`render::figures`]; this is their earlier path.
 pub use render::figures;

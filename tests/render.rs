@@ -309,3 +309,28 @@ fn render_bad_input_is_one_line_exit_2_and_writes_nothing() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains(".svg or .png"));
 }
+
+#[test]
+fn every_face_of_the_layouts_triangulates_to_its_area() {
+    use wovenfold::render::triangulate::{newell, triangulate};
+    for (pattern, layout, cells) in [("twill-2/1", "planar", "3x3"), ("plain", "cylinder", "2x8")] {
+        let s = weave_scene(&slab(pattern, layout, cells));
+        for (k, f) in s.faces.iter().enumerate() {
+            let want = newell(&f.points).length() / 2.0;
+            let tris = triangulate(&f.points);
+            let got: f64 = tris
+                .iter()
+                .map(|t| {
+                    let [a, b, c] = t.corners.map(|i| f.points[i]);
+                    (b - a).cross(c - a).length() / 2.0
+                })
+                .sum();
+            assert!(
+                (got - want).abs() <= 1e-9 * (1.0 + want),
+                "{layout} face {k}: triangles {got} vs polygon {want}: {:?}",
+                f.points
+            );
+        }
+    }
+}
+

@@ -36,6 +36,16 @@ fn axis_name(a: DVec3) -> String {
             return format!("-{}", name.trim_start_matches("the vertical axis "));
         }
     }
+    // A half-turn about a horizontal diagonal reads the same about either sense of it.
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    for (v, name) in [
+        (DVec3::new(h, h, 0.0), "the horizontal diagonal x = y"),
+        (DVec3::new(h, -h, 0.0), "the horizontal diagonal x = -y"),
+    ] {
+        if a.dot(v).abs() >= AXIS_SNAP_COS {
+            return name.to_string();
+        }
+    }
     format!("({:.2}, {:.2}, {:.2})", a.x, a.y, a.z)
 }
 
@@ -71,6 +81,11 @@ mod tests {
         assert_eq!(describe(&half_x), "half-turn about x (upside down)");
         let quarter_z = DMat4::from_rotation_z(std::f64::consts::FRAC_PI_2);
         assert_eq!(describe(&quarter_z), "turned 90 deg about the vertical axis z");
+        let diagonal = DMat4::from_axis_angle(DVec3::new(1.0, 1.0, 0.0).normalize(), std::f64::consts::PI);
+        assert_eq!(
+            describe(&diagonal),
+            "half-turn about the horizontal diagonal x = y (upside down)"
+        );
         let (_, deg) = axis_angle(&DMat4::from_rotation_y(-0.3));
         assert!((deg - 0.3f64.to_degrees()).abs() < 1e-9);
     }

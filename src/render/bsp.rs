@@ -119,7 +119,19 @@ fn split(f: Fragment, plane: &[DVec3; 3]) -> (Split, Option<Fragment>) {
         normal: f.normal,
         object: f.object,
     };
-    (Split::Both(mk(fp, fo), mk(bp, bo)), None)
+    // A split point rounded onto a corner can leave a piece of zero area: it covers nothing
+    // and is dropped (keeping it would make every point "inside" its degenerate outline).
+    match (has_area(&fp), has_area(&bp)) {
+        (true, true) => (Split::Both(mk(fp, fo), mk(bp, bo)), None),
+        (true, false) => (Split::Front, Some(mk(fp, fo))),
+        (false, true) => (Split::Back, Some(mk(bp, bo))),
+        (false, false) => (Split::On, None),
+    }
+}
+
+/// Whether a polygon has a non-zero area (its Newell normal is not zero).
+fn has_area(points: &[DVec3]) -> bool {
+    points.len() >= 3 && super::triangulate::newell(points) != DVec3::ZERO
 }
 
 struct Node {
@@ -185,7 +197,8 @@ fn build(all: Vec<Fragment>) -> (Vec<Node>, usize) {
                     front.push(a);
                     back.push(b);
                 }
-                _ => unreachable!("every non-split case returns its fragment"),
+                // Both pieces of a split were degenerate: nothing to draw.
+                (_, None) => {}
             }
         }
         let idx = nodes.len();

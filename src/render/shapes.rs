@@ -117,11 +117,13 @@ mod tests {
         let c = DVec2::new(10.0, 20.0);
         let pts = circle(c, 3.0);
         assert!(pts.len() >= 16, "{}", pts.len());
+        // lyon builds the circle from cubic arcs (radial error 2.7e-4 of the radius), then
+        // flattens with the tolerance: vertices and chord midpoints stay that close.
+        let arc_error = 3e-4 * 3.0;
         for w in pts.windows(2) {
-            // Vertices on the circle, chord midpoints within the tolerance inside it.
-            assert!(((w[0] - c).length() - 3.0).abs() < 1e-4);
+            assert!(((w[0] - c).length() - 3.0).abs() <= arc_error);
             let m = 0.5 * (w[0] + w[1]);
-            assert!(3.0 - (m - c).length() <= TOLERANCE_MM + 1e-4);
+            assert!((3.0 - (m - c).length()).abs() <= TOLERANCE_MM + arc_error);
         }
     }
 
