@@ -39,7 +39,7 @@ fn read(pdf: &[u8]) -> (Vec<(f32, f32)>, Vec<String>) {
         let mb = page.get(b"MediaBox").unwrap().as_array().unwrap();
         let num = |o: &lopdf::Object| o.as_float().unwrap_or_else(|_| o.as_i64().unwrap() as f32);
         sizes.push((num(&mb[2]) - num(&mb[0]), num(&mb[3]) - num(&mb[1])));
-        let content = doc.get_page_content(id).unwrap();
+        let content = doc.get_page_content(id);
         let ops = lopdf::content::Content::decode(&content).unwrap();
         let mut t = String::new();
         for op in ops.operations {
