@@ -34,7 +34,15 @@ fn render(c: &mut Criterion) {
         });
     }
     c.bench_function("render/picture_svg_twill_20x20_iso", |b| {
-        b.iter(|| svg::canvas_svg(&picture(black_box(&s), View::iso(), &Highlight::All, "bench")).len())
+        b.iter(|| {
+            svg::canvas_svg(&picture(
+                black_box(&s),
+                View::iso(),
+                &Highlight::All,
+                "bench",
+            ))
+            .len()
+        })
     });
 }
 

@@ -37,6 +37,7 @@
 //!   its value. Exact predicates (the `robust` crate) are used where a sign decides topology.
 #![forbid(unsafe_code)]
 
+pub mod assembly;
 pub mod curve;
 pub mod job;
 pub mod mesh;
@@ -51,7 +52,6 @@ pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
-pub mod assembly;
 
 /// The documentation figures live in [`render::figures`]; this is their earlier path.
 pub use render::figures;

@@ -85,8 +85,16 @@ fn check_kit(job: Option<&str>, paper: (f32, f32), sections: &[&str]) -> Vec<Str
     }
     let n = texts.len();
     for (i, t) in texts.iter().enumerate() {
-        assert!(t.contains(&format!("page {} / {n}", i + 1)), "{job:?} page {} footer: {t}", i + 1);
-        assert!(t.contains("tile a="), "{job:?} page {}: the parameters in the footer", i + 1);
+        assert!(
+            t.contains(&format!("page {} / {n}", i + 1)),
+            "{job:?} page {} footer: {t}",
+            i + 1
+        );
+        assert!(
+            t.contains("tile a="),
+            "{job:?} page {}: the parameters in the footer",
+            i + 1
+        );
     }
     let all = texts.join("\n");
     for s in sections {
@@ -130,7 +138,13 @@ fn twill_slab_instructions() {
     check_kit(
         Some(&sample("twill-slab.toml")),
         A4,
-        &["twill", "Pattern map", "Step 1 of", "Folding tile A", "Bill of materials"],
+        &[
+            "twill",
+            "Pattern map",
+            "Step 1 of",
+            "Folding tile A",
+            "Bill of materials",
+        ],
     );
 }
 
@@ -155,7 +169,12 @@ fn default_job_gets_a_folding_guide() {
     let texts = check_kit(
         None,
         A4,
-        &["Folding guide", "Fold order", "closes the tile", "Print-scale check"],
+        &[
+            "Folding guide",
+            "Fold order",
+            "closes the tile",
+            "Print-scale check",
+        ],
     );
     let all = texts.join("\n");
     assert!(!all.contains("Pattern map"), "no weave, no map");
@@ -163,5 +182,9 @@ fn default_job_gets_a_folding_guide() {
 
 #[test]
 fn letter_jobs_print_on_letter() {
-    check_kit(Some(&sample("print-letter.toml")), LETTER, &["Folding guide"]);
+    check_kit(
+        Some(&sample("print-letter.toml")),
+        LETTER,
+        &["Folding guide"],
+    );
 }

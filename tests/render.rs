@@ -32,7 +32,8 @@ fn ray_hits(scene: &Scene, view: &View, q: DVec2) -> Vec<(f64, usize)> {
             let (pa, pb, pc) = (view.project(a), view.project(b), view.project(c));
             let s = |u: DVec2, v: DVec2| (v - u).perp_dot(q - u);
             let (s1, s2, s3) = (s(pa, pb), s(pb, pc), s(pc, pa));
-            let inside = (s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0) || (s1 <= 0.0 && s2 <= 0.0 && s3 <= 0.0);
+            let inside =
+                (s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0) || (s1 <= 0.0 && s2 <= 0.0 && s3 <= 0.0);
             if !inside {
                 continue;
             }
@@ -50,7 +51,9 @@ fn ray_hits(scene: &Scene, view: &View, q: DVec2) -> Vec<(f64, usize)> {
 fn samples(lo: DVec2, hi: DVec2, n: usize) -> Vec<DVec2> {
     let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut next = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     (0..n)
@@ -68,14 +71,18 @@ fn check_visibility(scene: &Scene, view: View, n: usize, tie: f64) -> usize {
     for q in samples(lo, hi, n) {
         let hits = ray_hits(scene, &view, q);
         let truth = hits.first().map(|h| h.1);
-        if let (Some(first), Some(second)) = (
-            hits.first(),
-            hits.iter().find(|h| Some(h.1) != truth),
-        ) && first.0 - second.0 < tie
+        if let (Some(first), Some(second)) =
+            (hits.first(), hits.iter().find(|h| Some(h.1) != truth))
+            && first.0 - second.0 < tie
         {
             continue;
         }
-        assert_eq!(r.object_at(q), truth, "at screen point {q:?} seen from {:?}", view.towards_viewer);
+        assert_eq!(
+            r.object_at(q),
+            truth,
+            "at screen point {q:?} seen from {:?}",
+            view.towards_viewer
+        );
         compared += 1;
     }
     compared
@@ -99,8 +106,16 @@ fn a_tile_in_front_of_another_hides_it() {
         None,
     );
     let top = Render::new(&s, View::top());
-    assert_eq!(top.object_at(DVec2::new(7.5, 7.5)), Some(b), "the higher cube is on top");
-    assert_eq!(top.object_at(DVec2::new(2.5, 2.5)), Some(a), "the lower cube shows beside it");
+    assert_eq!(
+        top.object_at(DVec2::new(7.5, 7.5)),
+        Some(b),
+        "the higher cube is on top"
+    );
+    assert_eq!(
+        top.object_at(DVec2::new(2.5, 2.5)),
+        Some(a),
+        "the lower cube shows beside it"
+    );
     assert_eq!(top.object_at(DVec2::new(20.0, 20.0)), None);
     // Viewed from below, the lower cube covers the higher one where they overlap.
     let below = Render::new(&s, View::new(-DVec3::Z).unwrap());
@@ -128,13 +143,21 @@ fn sticks() -> Scene {
         let (start, end) = (p - u * 8.0, q + u * 8.0);
         let w = u.perp() * 2.5;
         let at = |x: DVec2, z: f64| DVec3::new(x.x, x.y, z);
-        let pts = vec![at(start - w, 0.0), at(end - w, 10.0), at(end + w, 10.0), at(start + w, 0.0)];
+        let pts = vec![
+            at(start - w, 0.0),
+            at(end - w, 10.0),
+            at(end + w, 10.0),
+            at(start + w, 0.0),
+        ];
         s.objects.push(wovenfold::render::scene::Object {
             name: format!("stick-{k}"),
             paint: paint(),
             cell: None,
         });
-        s.faces.push(Face { points: pts, object: k });
+        s.faces.push(Face {
+            points: pts,
+            object: k,
+        });
     }
     s
 }
@@ -215,14 +238,20 @@ fn pictures_are_deterministic_svg_and_png() {
     assert!(tree.size().width() > 100.0);
     // Both thread colours and the highlight grey appear.
     for colour in ["#d97326", "#3373cc"] {
-        assert!(a.contains(colour) || a.contains(&colour.to_uppercase()), "{colour}");
+        assert!(
+            a.contains(colour) || a.contains(&colour.to_uppercase()),
+            "{colour}"
+        );
     }
     let p1 = png::svg_to_png(&a, 4.0).unwrap();
     let p2 = png::svg_to_png(&b, 4.0).unwrap();
     assert_eq!(p1, p2);
     assert_eq!(&p1[..8], b"\x89PNG\r\n\x1a\n");
     let width = u32::from_be_bytes(p1[16..20].try_into().unwrap());
-    assert_eq!(width, (f64::from(tree.size().width()) * 4.0 * 25.4 / 96.0).ceil() as u32);
+    assert_eq!(
+        width,
+        (f64::from(tree.size().width()) * 4.0 * 25.4 / 96.0).ceil() as u32
+    );
     assert!(png::svg_to_png(&a, 0.0).is_err());
 }
 
@@ -235,7 +264,14 @@ fn wf(args: &[&str]) -> Output {
 
 fn weave_dir(dir: &Path) {
     let o = wf(&[
-        "weave", "--pattern", "twill-2/1", "--cells", "3x3", "--size", "20", "-o",
+        "weave",
+        "--pattern",
+        "twill-2/1",
+        "--cells",
+        "3x3",
+        "--size",
+        "20",
+        "-o",
         dir.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -267,12 +303,24 @@ fn render_command_writes_svg_and_png() {
     assert!(std::fs::read(&png_out).unwrap().starts_with(b"\x89PNG"));
     // Same input, same bytes.
     let again = t.path().join("b.svg");
-    let o = wf(&["render", p.to_str().unwrap(), "--highlight", "rows:0-1", "-o", again.to_str().unwrap()]);
+    let o = wf(&[
+        "render",
+        p.to_str().unwrap(),
+        "--highlight",
+        "rows:0-1",
+        "-o",
+        again.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
     assert_eq!(std::fs::read(&again).unwrap(), text.into_bytes());
     // An OBJ renders too.
     let obj_out = t.path().join("obj.svg");
-    let o = wf(&["render", dir.join("types/A.obj").to_str().unwrap(), "-o", obj_out.to_str().unwrap()]);
+    let o = wf(&[
+        "render",
+        dir.join("types/A.obj").to_str().unwrap(),
+        "-o",
+        obj_out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
@@ -333,4 +381,3 @@ fn every_face_of_the_layouts_triangulates_to_its_area() {
         }
     }
 }
-

@@ -58,7 +58,10 @@ pub fn scale_check(c: &mut Canvas, at: DVec2) -> f64 {
     for k in 0..=5 {
         let x = at.x + k as f64 * 10.0;
         let h = if k % 5 == 0 { 3.0 } else { 1.8 };
-        c.line(vec![DVec2::new(x, y + 4.0 - h), DVec2::new(x, y + 4.0)], pen);
+        c.line(
+            vec![DVec2::new(x, y + 4.0 - h), DVec2::new(x, y + 4.0)],
+            pen,
+        );
     }
     c.text(
         DVec2::new(at.x + SCALE_BAR_MM / 2.0, y + 8.0),
@@ -118,8 +121,15 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     y += PICTURE_MM + 4.0;
     if kit.weave.is_some() {
         let mut x = left;
-        for (rgb, name) in [(WARP_RGB, "warp tiles (run along y)"), (WEFT_RGB, "weft tiles (run along x)")] {
-            c.rect([x, y - 2.6, 4.0, 3.0], Some(rgb), Some(Pen::solid([0.1; 3], 0.15)));
+        for (rgb, name) in [
+            (WARP_RGB, "warp tiles (run along y)"),
+            (WEFT_RGB, "weft tiles (run along x)"),
+        ] {
+            c.rect(
+                [x, y - 2.6, 4.0, 3.0],
+                Some(rgb),
+                Some(Pen::solid([0.1; 3], 0.15)),
+            );
             c.text(DVec2::new(x + 5.5, y), SMALL_MM, Anchor::Start, name);
             x += 55.0;
         }
@@ -128,13 +138,27 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     // Parameters and contents side by side.
     let col2 = left + width * 0.55;
     let top = y;
-    c.styled_text(DVec2::new(left, y), BODY_MM, Anchor::Start, true, [0.0; 3], "Job");
+    c.styled_text(
+        DVec2::new(left, y),
+        BODY_MM,
+        Anchor::Start,
+        true,
+        [0.0; 3],
+        "Job",
+    );
     y += BODY_MM * 1.5;
     for line in std::iter::once(&kit.job).chain(kit.params_lines.iter()) {
         y = c.paragraph(DVec2::new(left, y), SMALL_MM, width * 0.52, line);
     }
     let mut y2 = top;
-    c.styled_text(DVec2::new(col2, y2), BODY_MM, Anchor::Start, true, [0.0; 3], "Contents");
+    c.styled_text(
+        DVec2::new(col2, y2),
+        BODY_MM,
+        Anchor::Start,
+        true,
+        [0.0; 3],
+        "Contents",
+    );
     y2 += BODY_MM * 1.5;
     for (name, a, b) in contents {
         let pages = if a == b {
@@ -158,7 +182,12 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     );
     y += BODY_MM * 1.6;
     let cols = [left, left + 22.0, left + 42.0, left + 92.0];
-    for (x, h) in cols.iter().zip(["tile type", "count", "labels on the parts", "cut from sheets"]) {
+    for (x, h) in cols.iter().zip([
+        "tile type",
+        "count",
+        "labels on the parts",
+        "cut from sheets",
+    ]) {
         c.styled_text(DVec2::new(*x, y), SMALL_MM, Anchor::Start, true, GREY, h);
     }
     y += SMALL_MM * 1.5;

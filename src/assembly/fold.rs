@@ -82,10 +82,18 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
     let thin = Pen::solid([0.0; 3], 0.3);
     for p in &net.pieces {
         for t in &p.tabs {
-            c.polygon(t.polygon.iter().map(|&q| map(q)).collect(), Some(TAB_RGB), Some(thin));
+            c.polygon(
+                t.polygon.iter().map(|&q| map(q)).collect(),
+                Some(TAB_RGB),
+                Some(thin),
+            );
         }
         for f in &p.faces {
-            c.polygon(f.polygon.iter().map(|&q| map(q)).collect(), Some(FACE_RGB), None);
+            c.polygon(
+                f.polygon.iter().map(|&q| map(q)).collect(),
+                Some(FACE_RGB),
+                None,
+            );
         }
     }
     for cut in &net.cuts {
@@ -105,7 +113,14 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
         // Inside the face (left of a -> b in the y-up net), one text height in.
         let m = 0.5 * (cut.a + cut.b) + t.perp() * (size_mm / s).min(4.0);
         let q = map(m) + DVec2::new(0.0, size_mm * 0.35);
-        c.styled_text(q, size_mm, Anchor::Middle, true, SEAM_RGB, &seam_text(cut.label));
+        c.styled_text(
+            q,
+            size_mm,
+            Anchor::Middle,
+            true,
+            SEAM_RGB,
+            &seam_text(cut.label),
+        );
     }
     s
 }
@@ -180,10 +195,20 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
     let w1 = width - net_w - 4.0;
     let h1 = (net_h - 10.0) / 2.0;
     draw_folded(c, t, View::iso(), [x1, y0, w1, h1]);
-    c.text(DVec2::new(x1 + w1 / 2.0, y0 + h1 + 3.0), SMALL_MM, Anchor::Middle, "folded, seen from the front");
+    c.text(
+        DVec2::new(x1 + w1 / 2.0, y0 + h1 + 3.0),
+        SMALL_MM,
+        Anchor::Middle,
+        "folded, seen from the front",
+    );
     let back = View::new(DVec3::new(-1.0, 1.0, -0.8)).expect("valid");
     draw_folded(c, t, back, [x1, y0 + h1 + 8.0, w1, h1]);
-    c.text(DVec2::new(x1 + w1 / 2.0, y0 + 2.0 * h1 + 11.0), SMALL_MM, Anchor::Middle, "folded, seen from behind and below");
+    c.text(
+        DVec2::new(x1 + w1 / 2.0, y0 + 2.0 * h1 + 11.0),
+        SMALL_MM,
+        Anchor::Middle,
+        "folded, seen from behind and below",
+    );
     // Legend.
     let mut y = y0 + net_h + 10.0;
     let mut x = left;
@@ -191,14 +216,33 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         (MOUNTAIN, "mountain fold: the crease points up, towards you"),
         (VALLEY, "valley fold: the crease points down, away from you"),
     ] {
-        c.line(vec![DVec2::new(x, y - 1.0), DVec2::new(x + 9.0, y - 1.0)], pen);
+        c.line(
+            vec![DVec2::new(x, y - 1.0), DVec2::new(x + 9.0, y - 1.0)],
+            pen,
+        );
         c.text(DVec2::new(x + 11.0, y), SMALL_MM, Anchor::Start, name);
         x += width / 2.0;
     }
     y += 5.0;
-    c.rect([left, y - 2.6, 6.0, 3.2], Some(TAB_RGB), Some(Pen::solid([0.0; 3], 0.3)));
-    c.text(DVec2::new(left + 8.0, y), SMALL_MM, Anchor::Start, "glue tab");
-    c.styled_text(DVec2::new(left + width / 2.0 + 4.5, y), SMALL_MM, Anchor::Middle, true, SEAM_RGB, "7");
+    c.rect(
+        [left, y - 2.6, 6.0, 3.2],
+        Some(TAB_RGB),
+        Some(Pen::solid([0.0; 3], 0.3)),
+    );
+    c.text(
+        DVec2::new(left + 8.0, y),
+        SMALL_MM,
+        Anchor::Start,
+        "glue tab",
+    );
+    c.styled_text(
+        DVec2::new(left + width / 2.0 + 4.5, y),
+        SMALL_MM,
+        Anchor::Middle,
+        true,
+        SEAM_RGB,
+        "7",
+    );
     c.text(
         DVec2::new(left + width / 2.0 + 11.0, y),
         SMALL_MM,
@@ -214,7 +258,12 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         }
     }
     seams.sort_by_key(|s| s.0);
-    let mountains = t.net.folds.iter().filter(|f| f.kind == FoldKind::Mountain).count();
+    let mountains = t
+        .net
+        .folds
+        .iter()
+        .filter(|f| f.kind == FoldKind::Mountain)
+        .count();
     let valleys = t.net.folds.len() - mountains;
     let pieces = t.net.pieces.len();
     let sheets = if t.sheets.is_empty() {
@@ -259,10 +308,24 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
              mix the two piles."
         ));
     }
-    c.styled_text(DVec2::new(left, y), BODY_MM, Anchor::Start, true, [0.0; 3], "Fold order");
+    c.styled_text(
+        DVec2::new(left, y),
+        BODY_MM,
+        Anchor::Start,
+        true,
+        [0.0; 3],
+        "Fold order",
+    );
     y += BODY_MM * 1.6;
     for (i, s) in steps.iter().enumerate() {
-        c.styled_text(DVec2::new(left, y), BODY_MM * 0.9, Anchor::Start, true, [0.0; 3], &format!("{}.", i + 1));
+        c.styled_text(
+            DVec2::new(left, y),
+            BODY_MM * 0.9,
+            Anchor::Start,
+            true,
+            [0.0; 3],
+            &format!("{}.", i + 1),
+        );
         y = c.paragraph(DVec2::new(left + 6.0, y), BODY_MM * 0.9, width - 6.0, s) + 1.0;
     }
     y += 2.0;
@@ -270,6 +333,18 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         .iter()
         .map(|(n, l)| format!("{}: {:.0} mm", seam_text(*n), l))
         .collect();
-    c.styled_text(DVec2::new(left, y), SMALL_MM, Anchor::Start, true, GREY, "Seam lengths");
-    c.paragraph(DVec2::new(left + 24.0, y), SMALL_MM, width - 24.0, &lengths.join("   "));
+    c.styled_text(
+        DVec2::new(left, y),
+        SMALL_MM,
+        Anchor::Start,
+        true,
+        GREY,
+        "Seam lengths",
+    );
+    c.paragraph(
+        DVec2::new(left + 24.0, y),
+        SMALL_MM,
+        width - 24.0,
+        &lengths.join("   "),
+    );
 }

@@ -81,9 +81,17 @@ pub fn map_page(doc: &mut Doc, kit: &Kit, w: &Weave) {
             let [warp, weft] = by_cell[r * cols + col];
             let warp_over = warp.is_some_and(|t| t.over);
             let bg = if warp_over { WARP_RGB } else { WEFT_RGB };
-            c.rect([x, y, cell, cell], Some(lighten(bg, 0.55)), Some(Pen::solid([0.3; 3], 0.2)));
+            c.rect(
+                [x, y, cell, cell],
+                Some(lighten(bg, 0.55)),
+                Some(Pen::solid([0.3; 3], 0.2)),
+            );
             // The tile that is over (upper half, bold) and the one under (lower half).
-            let (over, under) = if warp_over { (warp, weft) } else { (weft, warp) };
+            let (over, under) = if warp_over {
+                (warp, weft)
+            } else {
+                (weft, warp)
+            };
             for (k, t) in [over, under].into_iter().enumerate() {
                 let Some(t) = t else { continue };
                 let label = &w.types[t.type_index].label;
@@ -102,13 +110,25 @@ pub fn map_page(doc: &mut Doc, kit: &Kit, w: &Weave) {
                     label,
                 );
                 let (dir, up) = glyph(t, w.spec.layout);
-                draw_glyph(c, DVec2::new(x + cell * 0.7, cy), dir, up, cell * 0.3, colour);
+                draw_glyph(
+                    c,
+                    DVec2::new(x + cell * 0.7, cy),
+                    dir,
+                    up,
+                    cell * 0.3,
+                    colour,
+                );
             }
         }
     }
     for col in 0..cols {
         let x = gx + (col as f64 + 0.5) * cell;
-        c.text(DVec2::new(x, gy + grid_h + font + 1.5), font, Anchor::Middle, &col.to_string());
+        c.text(
+            DVec2::new(x, gy + grid_h + font + 1.5),
+            font,
+            Anchor::Middle,
+            &col.to_string(),
+        );
     }
     let mut y = gy + grid_h + font + 8.0;
     let axes = if cyl {
@@ -119,12 +139,37 @@ pub fn map_page(doc: &mut Doc, kit: &Kit, w: &Weave) {
          weft each; row 0 is the row nearest you."
     };
     y = c.paragraph(DVec2::new(left, y), SMALL_MM, width, axes) + 2.0;
-    c.rect([left, y - 3.0, 5.0, 4.0], Some(lighten(WARP_RGB, 0.55)), Some(Pen::solid([0.3; 3], 0.2)));
-    c.text(DVec2::new(left + 7.0, y), SMALL_MM, Anchor::Start, "warp over (its tile on top)");
-    c.rect([left + 70.0, y - 3.0, 5.0, 4.0], Some(lighten(WEFT_RGB, 0.55)), Some(Pen::solid([0.3; 3], 0.2)));
-    c.text(DVec2::new(left + 77.0, y), SMALL_MM, Anchor::Start, "weft over (its tile on top)");
+    c.rect(
+        [left, y - 3.0, 5.0, 4.0],
+        Some(lighten(WARP_RGB, 0.55)),
+        Some(Pen::solid([0.3; 3], 0.2)),
+    );
+    c.text(
+        DVec2::new(left + 7.0, y),
+        SMALL_MM,
+        Anchor::Start,
+        "warp over (its tile on top)",
+    );
+    c.rect(
+        [left + 70.0, y - 3.0, 5.0, 4.0],
+        Some(lighten(WEFT_RGB, 0.55)),
+        Some(Pen::solid([0.3; 3], 0.2)),
+    );
+    c.text(
+        DVec2::new(left + 77.0, y),
+        SMALL_MM,
+        Anchor::Start,
+        "weft over (its tile on top)",
+    );
     y += 6.0;
-    c.styled_text(DVec2::new(left, y), BODY_MM * 0.9, Anchor::Start, true, [0.0; 3], "In each cell");
+    c.styled_text(
+        DVec2::new(left, y),
+        BODY_MM * 0.9,
+        Anchor::Start,
+        true,
+        [0.0; 3],
+        "In each cell",
+    );
     y += 5.0;
     let text = if cyl {
         "Upper line, bold: the type of the tile that lies outside (over); lower line: the tile \
@@ -137,6 +182,20 @@ pub fn map_page(doc: &mut Doc, kit: &Kit, w: &Weave) {
          turned upside down (a half-turn about its long axis)."
     };
     y = c.paragraph(DVec2::new(left, y), SMALL_MM, width - 30.0, text);
-    draw_glyph(c, DVec2::new(left + width - 20.0, y - 6.0), DVec2::new(0.0, -1.0), true, 7.0, [0.0; 3]);
-    draw_glyph(c, DVec2::new(left + width - 8.0, y - 6.0), DVec2::new(0.0, -1.0), false, 7.0, [0.0; 3]);
+    draw_glyph(
+        c,
+        DVec2::new(left + width - 20.0, y - 6.0),
+        DVec2::new(0.0, -1.0),
+        true,
+        7.0,
+        [0.0; 3],
+    );
+    draw_glyph(
+        c,
+        DVec2::new(left + width - 8.0, y - 6.0),
+        DVec2::new(0.0, -1.0),
+        false,
+        7.0,
+        [0.0; 3],
+    );
 }

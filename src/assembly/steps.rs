@@ -66,7 +66,9 @@ pub fn slide_direction(w: &Weave, t: &Placed) -> DVec3 {
     match w.spec.layout {
         LayoutKind::Cylinder => {
             let c = centre(t);
-            -DVec3::new(0.0, c.y, c.z).try_normalize().unwrap_or(DVec3::Z)
+            -DVec3::new(0.0, c.y, c.z)
+                .try_normalize()
+                .unwrap_or(DVec3::Z)
         }
         _ => -DVec3::Z,
     }
@@ -191,7 +193,14 @@ pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
                 .collect();
             let built = placed.iter().filter(|p| **p).count();
             let mut ty = y + 12.0;
-            c.styled_text(DVec2::new(x, ty), BODY_MM * 0.9, Anchor::Start, true, [0.0; 3], &format!("Parts: {}", parts.join(", ")));
+            c.styled_text(
+                DVec2::new(x, ty),
+                BODY_MM * 0.9,
+                Anchor::Start,
+                true,
+                [0.0; 3],
+                &format!("Parts: {}", parts.join(", ")),
+            );
             ty += BODY_MM * 1.4;
             ty = c.paragraph(
                 DVec2::new(x, ty),
@@ -256,7 +265,14 @@ pub fn magnet_page(doc: &mut Doc, kit: &Kit) {
              from pacemakers, cards and screens; they pinch fingers when they snap together.",
         ),
     ] {
-        c.styled_text(DVec2::new(left, y), BODY_MM, Anchor::Start, true, [0.0; 3], title);
+        c.styled_text(
+            DVec2::new(left, y),
+            BODY_MM,
+            Anchor::Start,
+            true,
+            [0.0; 3],
+            title,
+        );
         y += BODY_MM * 1.5;
         y = c.paragraph(DVec2::new(left, y), BODY_MM * 0.9, width, body) + 4.0;
     }

@@ -80,8 +80,12 @@ mod tests {
         let half_x = DMat4::from_rotation_x(std::f64::consts::PI);
         assert_eq!(describe(&half_x), "half-turn about x (upside down)");
         let quarter_z = DMat4::from_rotation_z(std::f64::consts::FRAC_PI_2);
-        assert_eq!(describe(&quarter_z), "turned 90 deg about the vertical axis z");
-        let diagonal = DMat4::from_axis_angle(DVec3::new(1.0, 1.0, 0.0).normalize(), std::f64::consts::PI);
+        assert_eq!(
+            describe(&quarter_z),
+            "turned 90 deg about the vertical axis z"
+        );
+        let diagonal =
+            DMat4::from_axis_angle(DVec3::new(1.0, 1.0, 0.0).normalize(), std::f64::consts::PI);
         assert_eq!(
             describe(&diagonal),
             "half-turn about the horizontal diagonal x = y (upside down)"

@@ -85,12 +85,12 @@ pub fn run(c: BuildCmd) -> CliResult {
     let mut weave_json = serde_json::Value::Null;
     if let Some(section) = &job.weave {
         let name = super::assembly::job_name(&job, c.job.as_deref());
-        let r = super::weave::build_job(&job, section, &tile, &c.out, &mut out, &name).map_err(|e| {
-            CliError {
+        let r = super::weave::build_job(&job, section, &tile, &c.out, &mut out, &name).map_err(
+            |e| CliError {
                 code: e.code,
                 message: format!("{source}: {}", e.message),
-            }
-        })?;
+            },
+        )?;
         weave_json = r.summary;
         net_json = r.nets;
         sheets_json = r.sheets;
@@ -148,7 +148,11 @@ pub fn run(c: BuildCmd) -> CliResult {
             label: "tile".into(),
             net: u.net.clone(),
             mesh: u.mesh.clone(),
-            count: if job.sheets.enabled { job.sheets.copies } else { 1 },
+            count: if job.sheets.enabled {
+                job.sheets.copies
+            } else {
+                1
+            },
             mirror_of: None,
         };
         let name = super::assembly::job_name(&job, c.job.as_deref());

@@ -337,12 +337,18 @@ impl Render {
     pub fn fit(&self, rect: [f64; 4], max_scale: f64) -> Frame {
         let (lo, hi) = self.bounds;
         let size = (hi - lo).max(DVec2::splat(1e-9));
-        let scale = (rect[2] / size.x).min(rect[3] / size.y).min(max_scale).max(0.0);
+        let scale = (rect[2] / size.x)
+            .min(rect[3] / size.y)
+            .min(max_scale)
+            .max(0.0);
         let used = size * scale;
         Frame {
             view: self.view,
             scale,
-            origin: DVec2::new(rect[0] + (rect[2] - used.x) / 2.0, rect[1] + (rect[3] - used.y) / 2.0),
+            origin: DVec2::new(
+                rect[0] + (rect[2] - used.x) / 2.0,
+                rect[1] + (rect[3] - used.y) / 2.0,
+            ),
             lo: DVec2::new(lo.x, hi.y),
         }
     }
@@ -418,7 +424,11 @@ mod tests {
 
     #[test]
     fn a_split_keeps_area_and_outline() {
-        let support = [DVec3::ZERO, DVec3::new(2.0, 0.0, 0.0), DVec3::new(0.0, 2.0, 0.0)];
+        let support = [
+            DVec3::ZERO,
+            DVec3::new(2.0, 0.0, 0.0),
+            DVec3::new(0.0, 2.0, 0.0),
+        ];
         let f = Fragment {
             points: support.to_vec(),
             outline: vec![true; 3],
@@ -427,14 +437,22 @@ mod tests {
             object: 0,
         };
         // The plane x = 1.
-        let plane = [DVec3::X, DVec3::new(1.0, 0.0, 1.0), DVec3::new(1.0, 1.0, 0.0)];
+        let plane = [
+            DVec3::X,
+            DVec3::new(1.0, 0.0, 1.0),
+            DVec3::new(1.0, 1.0, 0.0),
+        ];
         let (Split::Both(a, b), None) = split(f, &plane) else {
             panic!("crosses")
         };
         let area = |g: &Fragment| {
             let n = g.points.len();
             (0..n)
-                .map(|i| g.points[i].truncate().perp_dot(g.points[(i + 1) % n].truncate()))
+                .map(|i| {
+                    g.points[i]
+                        .truncate()
+                        .perp_dot(g.points[(i + 1) % n].truncate())
+                })
                 .sum::<f64>()
                 / 2.0
         };

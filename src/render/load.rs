@@ -62,7 +62,8 @@ fn input(e: impl std::fmt::Display) -> RenderError {
 /// tile of an unknown type, a transform that is not finite, a type mesh that cannot be read).
 pub fn placements_scene(path: &Path) -> Result<(Scene, Placements), RenderError> {
     let shown = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| input(format!("cannot read {shown}: {e}")))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| input(format!("cannot read {shown}: {e}")))?;
     let p: Placements = serde_json::from_str(&crate::text::normalize(&text))
         .map_err(|e| input(format!("{shown} is not a placements file ({e})")))?;
     let dir = path.parent().unwrap_or(Path::new("."));
@@ -81,10 +82,14 @@ pub fn placements_scene(path: &Path) -> Result<(Scene, Placements), RenderError>
         })?;
         let m = t.transform;
         if m.iter().flatten().any(|v| !v.is_finite()) {
-            return Err(input(format!("{shown}: tile {} has a non-finite transform", t.object)));
+            return Err(input(format!(
+                "{shown}: tile {} has a non-finite transform",
+                t.object
+            )));
         }
         // Row-major rows -> glam's column-major.
-        let cols = DMat4::from_cols_array_2d(&std::array::from_fn(|c| std::array::from_fn(|r| m[r][c])));
+        let cols =
+            DMat4::from_cols_array_2d(&std::array::from_fn(|c| std::array::from_fn(|r| m[r][c])));
         scene.add_mesh(
             mesh,
             cols,

@@ -12,8 +12,8 @@ use crate::sheets::pdf::{PT_PER_MM, document_id, save_deterministic, text_width_
 use glam::DVec2;
 use printpdf::{
     BuiltinFont, Color, Line, LineCapStyle, LineDashPattern, LineJoinStyle, LinePoint, Mm, Op,
-    PaintMode, PdfDocument, PdfFontHandle, PdfPage, Point, Polygon, PolygonRing, Pt,
-    TextMatrix, WindingOrder,
+    PaintMode, PdfDocument, PdfFontHandle, PdfPage, Point, Polygon, PolygonRing, Pt, TextMatrix,
+    WindingOrder,
 };
 
 /// Producer recorded in the document information.
@@ -69,7 +69,8 @@ impl Page {
             self.stroke = Some(p.colour);
         }
         if self.width != Some(p.width_mm) {
-            self.ops.push(Op::SetOutlineThickness { pt: pt(p.width_mm) });
+            self.ops
+                .push(Op::SetOutlineThickness { pt: pt(p.width_mm) });
             self.width = Some(p.width_mm);
         }
         if self.dash != Some(p.dash_mm) {
@@ -89,7 +90,12 @@ impl Page {
         let rings: Vec<Vec<LinePoint>> = s
             .subpaths
             .iter()
-            .map(|sub| sub.iter().filter(finite).map(|&q| self.point(q)).collect::<Vec<_>>())
+            .map(|sub| {
+                sub.iter()
+                    .filter(finite)
+                    .map(|&q| self.point(q))
+                    .collect::<Vec<_>>()
+            })
             .filter(|r| r.len() >= 2)
             .collect();
         if rings.is_empty() {
@@ -199,13 +205,7 @@ pub fn canvases_pdf(pages: &[Canvas]) -> Vec<u8> {
     doc.metadata.info.creator = PRODUCER.into();
     let out: Vec<PdfPage> = pages
         .iter()
-        .map(|c| {
-            PdfPage::new(
-                Mm(c.width_mm as f32),
-                Mm(c.height_mm as f32),
-                canvas_ops(c),
-            )
-        })
+        .map(|c| PdfPage::new(Mm(c.width_mm as f32), Mm(c.height_mm as f32), canvas_ops(c)))
         .collect();
     doc.with_pages(out);
     let id = document_id(format!("{pages:?}").as_bytes());

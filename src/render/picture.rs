@@ -84,8 +84,16 @@ impl Highlight {
         if hit || *self == Self::All {
             return Ok(());
         }
-        let rows = scene.objects.iter().filter_map(|o| o.cell.map(|c| c.0)).max();
-        let cols = scene.objects.iter().filter_map(|o| o.cell.map(|c| c.1)).max();
+        let rows = scene
+            .objects
+            .iter()
+            .filter_map(|o| o.cell.map(|c| c.0))
+            .max();
+        let cols = scene
+            .objects
+            .iter()
+            .filter_map(|o| o.cell.map(|c| c.1))
+            .max();
         let allowed = match (self, rows, cols) {
             (Self::Rows(_), Some(r), _) => format!("rows 0 to {r}"),
             (Self::Cols(_), _, Some(c)) => format!("columns 0 to {c}"),
@@ -135,7 +143,11 @@ pub fn picture(scene: &Scene, view: View, highlight: &Highlight, caption: &str) 
     c.text(DVec2::new(MARGIN_MM, y), 3.0, Anchor::Start, caption);
     let mut x = MARGIN_MM;
     for (rgb, name) in [(WARP_RGB, "warp"), (WEFT_RGB, "weft")] {
-        c.rect([x, y + 2.0, 4.0, 3.0], Some(rgb), Some(Pen::solid([0.1; 3], 0.15)));
+        c.rect(
+            [x, y + 2.0, 4.0, 3.0],
+            Some(rgb),
+            Some(Pen::solid([0.1; 3], 0.15)),
+        );
         c.text(DVec2::new(x + 5.5, y + 4.8), 2.8, Anchor::Start, name);
         x += 20.0;
     }
@@ -171,9 +183,23 @@ mod tests {
             Highlight::parse("rows:0,2-3").unwrap(),
             Highlight::Rows([0, 2, 3].into_iter().collect())
         );
-        assert!(matches!(Highlight::parse("tiles:tile-0-0-warp"), Ok(Highlight::Tiles(_))));
-        for bad in ["rows", "rows:", "rows:3-1", "rows:a", "diagonal:1", "tiles:"] {
-            assert_eq!(Highlight::parse(bad).unwrap_err().name, "highlight", "{bad}");
+        assert!(matches!(
+            Highlight::parse("tiles:tile-0-0-warp"),
+            Ok(Highlight::Tiles(_))
+        ));
+        for bad in [
+            "rows",
+            "rows:",
+            "rows:3-1",
+            "rows:a",
+            "diagonal:1",
+            "tiles:",
+        ] {
+            assert_eq!(
+                Highlight::parse(bad).unwrap_err().name,
+                "highlight",
+                "{bad}"
+            );
         }
     }
 }

@@ -132,6 +132,9 @@ mod tests {
         let a = arc(DVec2::ZERO, 5.0, 0.0, std::f64::consts::FRAC_PI_2);
         assert!((a[0] - DVec2::new(5.0, 0.0)).length() < 1e-5);
         assert!((*a.last().unwrap() - DVec2::new(0.0, 5.0)).length() < 1e-5);
-        assert_eq!(arrow_head(DVec2::ZERO, DVec2::ZERO, 2.0), Vec::<DVec2>::new());
+        assert_eq!(
+            arrow_head(DVec2::ZERO, DVec2::ZERO, 2.0),
+            Vec::<DVec2>::new()
+        );
     }
 }

@@ -136,11 +136,18 @@ mod tests {
         assert_eq!(num(-0.0001), "0.000");
         assert_eq!(num(1.23456), "1.235");
         let mut c = Canvas::new(20.0, 10.0, "t <&>");
-        c.rect([1.0, 1.0, 5.0, 5.0], Some([1.0, 0.0, 0.0]), Some(Pen::solid([0.0; 3], 0.2)));
+        c.rect(
+            [1.0, 1.0, 5.0, 5.0],
+            Some([1.0, 0.0, 0.0]),
+            Some(Pen::solid([0.0; 3], 0.2)),
+        );
         c.text(DVec2::new(2.0, 8.0), 3.0, Anchor::Start, "A & B");
         let s = canvas_svg(&c);
         assert!(s.contains("width=\"20.000mm\""), "{s}");
-        assert!(s.contains("M1.000 1.000L6.000 1.000L6.000 6.000L1.000 6.000Z"), "{s}");
+        assert!(
+            s.contains("M1.000 1.000L6.000 1.000L6.000 6.000L1.000 6.000Z"),
+            "{s}"
+        );
         assert!(s.contains("A &amp; B"), "{s}");
         assert_eq!(s, canvas_svg(&c));
         usvg::Tree::from_str(&s, &usvg::Options::default()).expect("valid SVG");

@@ -27,16 +27,23 @@ pub const VIEW_ALLOWED: &str = "iso, top, front, side or a direction x,y,z towar
 impl View {
     /// The view from `dir` (towards the viewer). Fails on a zero or non-finite direction.
     pub fn new(dir: DVec3) -> Result<Self, ParamError> {
-        let bad = || ParamError::new("view", format!("{},{},{}", dir.x, dir.y, dir.z), VIEW_ALLOWED);
+        let bad = || {
+            ParamError::new(
+                "view",
+                format!("{},{},{}", dir.x, dir.y, dir.z),
+                VIEW_ALLOWED,
+            )
+        };
         if !dir.is_finite() {
             return Err(bad());
         }
         let d = dir.try_normalize().ok_or_else(bad)?;
         // Screen right: z x d, or x when looking along z.
-        let right = DVec3::Z
-            .cross(d)
-            .try_normalize()
-            .unwrap_or(if d.z > 0.0 { DVec3::X } else { -DVec3::X });
+        let right = DVec3::Z.cross(d).try_normalize().unwrap_or(if d.z > 0.0 {
+            DVec3::X
+        } else {
+            -DVec3::X
+        });
         let up = d.cross(right);
         let light = (0.6 * d - 0.45 * right + 0.65 * up).normalize();
         Ok(Self {
@@ -98,7 +105,10 @@ mod tests {
     fn frames_are_orthonormal_and_right_handed() {
         for v in ["iso", "top", "front", "side", "0,0,-1", "1,2,3"] {
             let w = View::parse(v).unwrap();
-            assert!((w.right.cross(w.up) - w.towards_viewer).length() < 1e-12, "{v}");
+            assert!(
+                (w.right.cross(w.up) - w.towards_viewer).length() < 1e-12,
+                "{v}"
+            );
             assert!(w.right.dot(w.up).abs() < 1e-12);
         }
         let top = View::top();
@@ -107,7 +117,9 @@ mod tests {
 
     #[test]
     fn bad_views_are_refused() {
-        for v in ["", "0,0,0", "1,2", "a,b,c", "nan,0,1", "1,2,3,4", "diagonal"] {
+        for v in [
+            "", "0,0,0", "1,2", "a,b,c", "nan,0,1", "1,2,3,4", "diagonal",
+        ] {
             let e = View::parse(v).unwrap_err();
             assert_eq!(e.name, "view");
         }

@@ -298,7 +298,10 @@ fn finite_or(v: f64, fallback: f64) -> f64 {
 
 /// Saves the document with the print-scaling preference and a content-derived `/ID`.
 fn finish(doc: &PdfDocument, pages: &[Drawing]) -> Vec<u8> {
-    save_deterministic(doc, document_id(&serde_json::to_vec(pages).unwrap_or_default()))
+    save_deterministic(
+        doc,
+        document_id(&serde_json::to_vec(pages).unwrap_or_default()),
+    )
 }
 
 /// Saves a printpdf document as PDF 1.7 with `/ViewerPreferences << /PrintScaling /None >>`
