@@ -90,7 +90,7 @@ pub fn step_view(w: &Weave) -> View {
 /// Draws the sliding arrow of a new tile.
 fn slide_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, t: &Placed) {
     let d = slide_direction(w, t);
-    let len = w.cell_mm * 0.9;
+    let len = w.cell_mm * if w.spec.layout == LayoutKind::Cylinder { 0.5 } else { 0.9 };
     let tip = centre(t) - d * (w.cell_mm * 0.55);
     let tail = tip - d * len;
     let (a, b) = (frame.map(tail), frame.map(tip));
@@ -105,12 +105,14 @@ fn summary(w: &Weave, s: &Step) -> Vec<String> {
     let mut groups: BTreeMap<(bool, String, &str, String), Vec<usize>> = BTreeMap::new();
     for &i in &s.tiles {
         let t = &w.tiles[i];
-        let key = (
-            t.over,
-            w.types[t.type_index].label.clone(),
-            t.thread.name(),
-            describe(&t.transform),
-        );
+        // Cylinder types are defined in their cell's frame: each sits in its cell as on its
+        // folding page, its top (+z) away from the axis; the turn around the ring is the cell's.
+        let turn = if cyl {
+            "its top (up on the folding page) facing away from the axis".to_string()
+        } else {
+            describe(&t.transform)
+        };
+        let key = (t.over, w.types[t.type_index].label.clone(), t.thread.name(), turn);
         groups
             .entry(key)
             .or_default()
@@ -213,9 +215,20 @@ pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
                     s.tiles.len()
                 ),
             ) + 1.0;
-            for line in summary(w, s) {
+            let lines = summary(w, s);
+            let limit = y + block - 4.0 * SMALL_MM;
+            for (k, line) in lines.iter().enumerate() {
+                if ty > limit {
+                    c.text(
+                        DVec2::new(x, ty),
+                        SMALL_MM,
+                        Anchor::Start,
+                        &format!("... and {} more groups: see the pattern map", lines.len() - k),
+                    );
+                    break;
+                }
                 c.text(DVec2::new(x, ty), SMALL_MM, Anchor::Start, "-");
-                ty = c.paragraph(DVec2::new(x + 3.0, ty), SMALL_MM, tw - 3.0, &line) + 0.8;
+                ty = c.paragraph(DVec2::new(x + 3.0, ty), SMALL_MM, tw - 3.0, line) + 0.8;
             }
             let _ = GREY;
             for &i in &s.tiles {
