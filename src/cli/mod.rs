@@ -1,11 +1,13 @@
 //! Command definitions (clap derive) and dispatch.
 
 pub mod args;
+mod assembly;
 mod build;
 mod figure;
 mod loft;
 mod pattern;
 pub mod print;
+mod render;
 mod sheets;
 mod sweep;
 mod tile;
@@ -111,6 +113,8 @@ pub enum Command {
     Weave(weave::WeaveCmd),
     /// Delaunay-loft woven tiles (the thesis): layers.json, tile meshes, stacked-slice kit.
     Loft(loft::LoftCmd),
+    /// Draw placed tiles (placements.json or an OBJ) with hidden surfaces removed: SVG or PNG.
+    Render(render::RenderCmd),
 }
 
 /// Tile parameters shared by the commands that build a tile.
@@ -175,5 +179,6 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Pattern(c) => pattern::run(c),
         Command::Weave(c) => weave::run(c),
         Command::Loft(c) => loft::run(c),
+        Command::Render(c) => render::run(c),
     }
 }
