@@ -54,10 +54,23 @@ fn sweep_every_sample_order_passes_through_no_placed_tile() {
     for name in SAMPLES {
         let w = sample(name);
         let o = order(&w);
-        let lines = sweep_check(&w, &o, 1.0)
-            .unwrap_or_else(|c| panic!("{name}: {} passes through {}", w.tiles[c.moving].object(), w.tiles[c.placed].object()));
-        assert!(lines > 100 * w.tiles.len() / 2, "{name}: only {lines} lines swept");
-        eprintln!("{name}: {} moves, {lines} lines swept", w.tiles.len());
+        let rep = sweep_check(&w, &o, 1.0)
+            .unwrap_or_else(|c| {
+            panic!(
+                "{name}: {} passes {} mm into {} at {:?}",
+                w.tiles[c.moving].object(),
+                c.depth_mm,
+                w.tiles[c.placed].object(),
+                c.point
+            )
+        });
+        assert!(rep.lines > 100 * w.tiles.len() / 2, "{name}: only {} lines swept", rep.lines);
+        eprintln!(
+            "{name}: {} moves, {} lines swept, deepest overlap {:.2e} mm",
+            w.tiles.len(),
+            rep.lines,
+            rep.max_depth_mm
+        );
     }
 }
 

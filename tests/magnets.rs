@@ -261,9 +261,11 @@ fn pairs_sit_on_the_thickness_axis_at_plus_and_minus_d() {
         assert!((d.z.abs() - p.offset_mm).abs() < 1e-9);
         let _ = DMat3::IDENTITY;
     }
-    // The widest pair the band allows: a = 0.8 at 40 mm gives |z| < 16 mm, minus radius and
-    // margin: d = 12 mm.
-    assert!((p.offset_mm - 12.0).abs() < 1e-9, "{}", p.offset_mm);
+    // The widest pair: a = 0.8 at 40 mm gives the band |z| < 16 mm at the face centre. The
+    // margin allows d + r + 1 <= 16 (d <= 12); the tile is a cone from its centre 20 mm behind
+    // the face, so at the magnet's inner face (2 mm deep) the band has shrunk to 16 x 18/20:
+    // d + r <= 14.4, d <= 11.4, the tighter bound.
+    assert!((p.offset_mm - 11.4).abs() < 1e-9, "{}", p.offset_mm);
 }
 
 #[test]

@@ -159,11 +159,27 @@ pub struct Collision {
     pub placed: usize,
     /// A point of the line (in the plane across the motion) where it happens.
     pub at: DVec2,
+    /// The point of the placed tile that the moving one reaches first (mm, assembled frame).
+    pub point: DVec3,
+    /// How deep the moving tile would pass into the placed one along that line (mm).
+    pub depth_mm: f64,
 }
 
-/// Overlap of interiors along a line beyond this (mm) is a collision: far above the layouts'
-/// vertex accuracy, far below anything a builder would feel.
-pub const SWEEP_TOL_MM: f64 = 1e-6;
+/// Overlap of interiors along a line beyond this (mm) is a collision. Not 1e-6: on a
+/// cylinder the hexahedral mapping bends the interface slightly away from a graph along the
+/// radial direction (measured: 0.0016 mm on the 2 x 8 plain sample), and 0.01 mm (a thirtieth
+/// of a sheet of 300 gsm card, a tenth of a laser's kerf) is far below anything a builder
+/// feels. [`SweepReport::max_depth_mm`] reports the deepest overlap that was let pass.
+pub const SWEEP_TOL_MM: f64 = 0.01;
+
+/// What a sweep that found no collision measured.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SweepReport {
+    /// Lines swept.
+    pub lines: usize,
+    /// The deepest overlap found below [`SWEEP_TOL_MM`] (mm).
+    pub max_depth_mm: f64,
+}
 
 /// Parameters (along `d`) where the line `o + s d` crosses the mesh's faces (fan triangles).
 fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
@@ -197,9 +213,9 @@ fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
 /// moving tile passes through it). Lines: a grid of `spacing_mm` over the overlap of the two
 /// tiles' shadows across the motion, plus a line next to every vertex of both (offset by a
 /// generic 1e-4 mm, so no line runs exactly along an edge).
-pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<usize, Collision> {
+pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<SweepReport, Collision> {
     let mut placed: Vec<usize> = Vec::new();
-    let mut lines_tested = 0;
+    let mut report = SweepReport::default();
     for mv in order.moves() {
         let a = &w.tiles[mv.tile].mesh;
         let d = mv.direction.normalize();
@@ -247,22 +263,25 @@ pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<usize, C
                 let o = u * q.x + v * q.y;
                 let ca = crossings(a, o, d);
                 let cb = crossings(b, o, d);
-                lines_tested += 1;
+                report.lines += 1;
                 if ca.len() < 2 || cb.len() < 2 || ca.len() % 2 == 1 || cb.len() % 2 == 1 {
                     continue;
                 }
                 let a_max = ca[ca.len() - 1];
                 let b_min = cb[0];
+                report.max_depth_mm = report.max_depth_mm.max(a_max - b_min);
                 if b_min < a_max - SWEEP_TOL_MM {
                     return Err(Collision {
                         moving: mv.tile,
                         placed: pi,
                         at: q,
+                        point: o + d * b_min,
+                        depth_mm: a_max - b_min,
                     });
                 }
             }
         }
         placed.push(mv.tile);
     }
-    Ok(lines_tested)
+    Ok(report)
 }

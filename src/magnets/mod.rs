@@ -12,6 +12,7 @@
 pub mod contact;
 pub mod fit;
 pub mod json;
+pub mod orient;
 pub mod plane;
 pub mod polarity;
 pub mod site;
@@ -176,6 +177,17 @@ pub enum MagnetError {
     /// A type's face meets its neighbours in different places.
     #[error(transparent)]
     Site(#[from] site::SiteError),
+    /// No pattern of opposite-pole pairs attracts at every contact.
+    #[error(
+        "magnets: no pole pattern of a pair per face attracts at every contact (the contact of \
+         {a} and {b} closes an odd cycle)"
+    )]
+    NoPolarity {
+        /// One tile.
+        a: String,
+        /// The other.
+        b: String,
+    },
     /// The enumeration did not find two touching pairs per contact.
     #[error(
         "magnets: found {found} touching pairs where the {expected} pockets of the contact faces          should meet; the pockets of neighbours do not line up"
@@ -201,10 +213,11 @@ pub enum MagnetError {
     },
 }
 
-/// Places the magnets with the rule of fabrication.md and proves it by enumeration: an error
+/// Places the magnets with the pair rule ([`Rule::Solved`]: fabrication.md's pattern on slabs)
+/// and proves it by enumeration: an error
 /// unless every touching pair attracts and every contact has its two pairs.
 pub fn plan(w: &Weave, spec: &MagnetSpec) -> Result<MagnetPlan, MagnetError> {
-    let p = plan_with_rule(w, spec, Rule::Pair)?;
+    let p = plan_with_rule(w, spec, Rule::Solved)?;
     let poles = p.poles(w);
     let c = verify::check(&poles, spec.height_mm);
     if let Some(&(i, j)) = c.repelling.first() {
@@ -233,7 +246,19 @@ pub fn plan_with_rule(w: &Weave, spec: &MagnetSpec, rule: Rule) -> Result<Magnet
             rows: w.spec.rows,
         });
     }
-    let (sites, _sides) = site::sites(w, &contacts)?;
+    let eff = orient::carriers(w, &contacts);
+    let (sites, sides) = site::sites(w, &contacts, &eff)?;
+    let solved = if rule == Rule::Solved {
+        Some(polarity::solve(&sites, &sides).map_err(|k| {
+            let c = &contacts[k];
+            MagnetError::NoPolarity {
+                a: w.tiles[c.a].object(),
+                b: w.tiles[c.b].object(),
+            }
+        })?)
+    } else {
+        None
+    };
     let disc = spec.disc();
     let meshes: Vec<&crate::mesh::Mesh> = sites.iter().map(|s| &w.types[s.type_index].mesh).collect();
     let offset_mm = if rule == Rule::Single {
@@ -266,7 +291,7 @@ pub fn plan_with_rule(w: &Weave, spec: &MagnetSpec, rule: Rule) -> Result<Magnet
     let mut pockets = Vec::new();
     let mut by_type: Vec<Vec<(usize, usize)>> = vec![Vec::new(); w.types.len()];
     for (si, s) in sites.iter().enumerate() {
-        for (u, north) in rule.pockets(s) {
+        for (u, north) in rule.pockets(s, solved.as_ref().map(|v| v[si])) {
             by_type[s.type_index].push((si, pockets.len()));
             pockets.push(Pocket {
                 type_index: s.type_index,
@@ -280,14 +305,14 @@ pub fn plan_with_rule(w: &Weave, spec: &MagnetSpec, rule: Rule) -> Result<Magnet
     let depth = spec.recess_mm + spec.height_mm / 2.0;
     let mut magnets = Vec::new();
     for (ti, t) in w.tiles.iter().enumerate() {
-        let r = DMat3::from_mat4(t.transform);
+        let r = DMat3::from_mat4(eff[ti]);
         for &(si, pi) in &by_type[t.type_index] {
             let pk = &pockets[pi];
             let m = if pk.north_out { pk.normal } else { -pk.normal };
             magnets.push(Magnet {
                 tile: ti,
                 site: si,
-                position: t.transform.transform_point3(pk.centre - pk.normal * depth),
+                position: eff[ti].transform_point3(pk.centre - pk.normal * depth),
                 moment: (r * m).normalize(),
                 north_out: pk.north_out,
             });

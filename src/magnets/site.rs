@@ -100,7 +100,13 @@ fn key_of(r: &Region) -> Vec<(i64, i64)> {
 }
 
 /// The sites and, per contact, its two sides.
-pub fn sites(w: &Weave, contacts: &[Contact]) -> Result<(Vec<FaceSite>, Vec<[Side; 2]>), SiteError> {
+/// `eff[i]` is the transform tile `i` carries its pockets by: its placement, or the placement
+/// after a symmetry of its type (see [`super::orient`]).
+pub fn sites(
+    w: &Weave,
+    contacts: &[Contact],
+    eff: &[glam::DMat4],
+) -> Result<(Vec<FaceSite>, Vec<[Side; 2]>), SiteError> {
     let mut index: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     let mut sites: Vec<FaceSite> = Vec::new();
     let mut first_tile: Vec<usize> = Vec::new();
@@ -108,12 +114,9 @@ pub fn sites(w: &Weave, contacts: &[Contact]) -> Result<(Vec<FaceSite>, Vec<[Sid
     let mut sides = Vec::with_capacity(contacts.len());
     for c in contacts {
         let mut pair = [Side { site: 0, flip: 1 }; 2];
-        for (k, (tile, face, sign)) in [(c.a, c.face_a, 1.0), (c.b, c.face_b, -1.0)]
-            .into_iter()
-            .enumerate()
-        {
+        for (k, (tile, sign)) in [(c.a, 1.0), (c.b, -1.0)].into_iter().enumerate() {
             let placed = &w.tiles[tile];
-            let inv = rigid_inverse(placed.transform);
+            let inv = rigid_inverse(eff[tile]);
             let rinv = DMat3::from_mat4(inv);
             let origin = inv.transform_point3(c.frame.origin);
             let n = (rinv * (c.frame.n * sign)).normalize();
@@ -121,6 +124,11 @@ pub fn sites(w: &Weave, contacts: &[Contact]) -> Result<(Vec<FaceSite>, Vec<[Sid
             let t = if t0.z < 0.0 { -t0 } else { t0 };
             let flip: i8 = if t0.z < 0.0 { -1 } else { 1 };
             let frame = Frame::new(origin, n, t).expect("t lies in the face");
+            let mesh = &w.types[placed.type_index].mesh;
+            let face = super::contact::faces_in_plane(mesh, n, n.dot(origin))
+                .first()
+                .copied()
+                .unwrap_or(usize::MAX);
             let key = (placed.type_index, face);
             let s = match index.get(&key) {
                 Some(&s) => {
