@@ -33,9 +33,11 @@
 //!   its value. Exact predicates (the `robust` crate) are used where a sign decides topology.
 #![forbid(unsafe_code)]
 
+pub mod assembly;
 pub mod curve;
 pub mod figures;
 pub mod job;
+pub mod magnets;
 pub mod mesh;
 pub mod net;
 pub mod output;
@@ -47,8 +49,6 @@ pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
-pub mod magnets;
-pub mod assembly;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

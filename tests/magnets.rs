@@ -37,7 +37,8 @@ fn sample(name: &str) -> Weave {
     let tile = Tile::new(&params).unwrap();
     let section = job.weave.clone().unwrap();
     let read = |n: &str| std::fs::read_to_string(job.resolve(n)).map_err(|e| e.to_string());
-    let spec = WeaveSpec::from_request(&section.request(), "weave.", params.size_mm, &read).unwrap();
+    let spec =
+        WeaveSpec::from_request(&section.request(), "weave.", params.size_mm, &read).unwrap();
     build(&spec, &tile, &NoProgress).unwrap()
 }
 
@@ -109,7 +110,12 @@ fn unsmoothed_planar_band_has_area_2a_1_plus_b() {
                 } else {
                     2.0 * a * (1.0 + b)
                 };
-                assert!((area - want).abs() < 1e-9, "{}-{}: {area} vs {want}", ta.object(), tb.object());
+                assert!(
+                    (area - want).abs() < 1e-9,
+                    "{}-{}: {area} vs {want}",
+                    ta.object(),
+                    tb.object()
+                );
             }
         }
     }
@@ -126,11 +132,19 @@ fn polarity_enumeration_on_every_sample_layout() {
         // The enumeration reads the file as a third party would.
         let text = json::to_json(&p, &w);
         let file = json::parse(&text).unwrap();
-        assert_eq!(file.magnets.len(), 4 * w.tiles.len(), "{name}: a pair on each of two faces");
+        assert_eq!(
+            file.magnets.len(),
+            4 * w.tiles.len(),
+            "{name}: a pair on each of two faces"
+        );
         let c = verify::check(&file.magnets, file.height_mm);
         assert_eq!(c.pairs.len(), 2 * expected_contacts(&w), "{name}");
         assert_eq!(file.contacts, c.pairs.len(), "{name}");
-        assert!(c.repelling.is_empty(), "{name}: {} repel", c.repelling.len());
+        assert!(
+            c.repelling.is_empty(),
+            "{name}: {} repel",
+            c.repelling.len()
+        );
         assert_eq!(c.crowded, 0, "{name}");
         // Every magnet of a pair faces its partner N against S: the moments agree and the
         // partner lies on the side the N pole points to, or the S pole.
@@ -158,7 +172,10 @@ fn one_magnet_per_face_fails_on_a_plain_slab() {
     let p = plan_with_rule(&w, &MagnetSpec::default(), Rule::Single).unwrap();
     let c = verify::check(&poles_of(&w, &p), 2.0);
     assert_eq!(c.pairs.len(), expected_contacts(&w));
-    assert!(!c.repelling.is_empty(), "a flipped neighbour brings the same pole");
+    assert!(
+        !c.repelling.is_empty(),
+        "a flipped neighbour brings the same pole"
+    );
 }
 
 #[test]
@@ -237,7 +254,11 @@ fn every_magnet_lies_in_the_shared_region_with_its_margin_on_both_tiles() {
                 checked += 1;
             }
         }
-        assert_eq!(checked, 4 * p.contacts.len(), "{name}: two magnets on each side");
+        assert_eq!(
+            checked,
+            4 * p.contacts.len(),
+            "{name}: two magnets on each side"
+        );
     }
 }
 
@@ -288,18 +309,60 @@ fn magnets_too_big_say_the_largest_size_that_fits() {
         .trim_end_matches(" mm")
         .parse()
         .unwrap();
-    assert!(plan(&w, &MagnetSpec { diameter_mm: largest, ..spec }).is_ok());
-    assert!(plan(&w, &MagnetSpec { diameter_mm: largest + 0.1, ..spec }).is_err());
+    assert!(
+        plan(
+            &w,
+            &MagnetSpec {
+                diameter_mm: largest,
+                ..spec
+            }
+        )
+        .is_ok()
+    );
+    assert!(
+        plan(
+            &w,
+            &MagnetSpec {
+                diameter_mm: largest + 0.1,
+                ..spec
+            }
+        )
+        .is_err()
+    );
 }
 
 #[test]
 fn bad_magnet_values_and_layouts_without_contacts_are_errors() {
     let names = ["m.d", "m.h", "m.margin", "m.recess"];
     for (spec, bad) in [
-        (MagnetSpec { margin_mm: -1.0, ..MagnetSpec::default() }, "m.margin"),
-        (MagnetSpec { diameter_mm: 0.0, ..MagnetSpec::default() }, "m.d"),
-        (MagnetSpec { height_mm: f64::NAN, ..MagnetSpec::default() }, "m.h"),
-        (MagnetSpec { recess_mm: 0.3, ..MagnetSpec::default() }, "m.recess"),
+        (
+            MagnetSpec {
+                margin_mm: -1.0,
+                ..MagnetSpec::default()
+            },
+            "m.margin",
+        ),
+        (
+            MagnetSpec {
+                diameter_mm: 0.0,
+                ..MagnetSpec::default()
+            },
+            "m.d",
+        ),
+        (
+            MagnetSpec {
+                height_mm: f64::NAN,
+                ..MagnetSpec::default()
+            },
+            "m.h",
+        ),
+        (
+            MagnetSpec {
+                recess_mm: 0.3,
+                ..MagnetSpec::default()
+            },
+            "m.recess",
+        ),
     ] {
         let e = spec.validate(names).unwrap_err();
         assert_eq!(e.name, bad);

@@ -22,7 +22,15 @@ fn tmp(name: &str) -> std::path::PathBuf {
 fn weave_writes_magnets_json_deterministically_and_it_rechecks() {
     let (a, b) = (tmp("a"), tmp("b"));
     for d in [&a, &b] {
-        let o = wf(&["weave", "--pattern", "twill-2/1", "--cells", "6x3", "-o", d.to_str().unwrap()]);
+        let o = wf(&[
+            "weave",
+            "--pattern",
+            "twill-2/1",
+            "--cells",
+            "6x3",
+            "-o",
+            d.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         assert_eq!(v["magnets"]["touching_pairs"], 54);
@@ -47,7 +55,16 @@ fn weave_writes_magnets_json_deterministically_and_it_rechecks() {
 #[test]
 fn no_magnets_leaves_the_file_out() {
     let d = tmp("none");
-    let o = wf(&["weave", "--pattern", "plain", "--cells", "3x3", "--no-magnets", "-o", d.to_str().unwrap()]);
+    let o = wf(&[
+        "weave",
+        "--pattern",
+        "plain",
+        "--cells",
+        "3x3",
+        "--no-magnets",
+        "-o",
+        d.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
     assert!(!d.join("magnets.json").exists());
     assert!(d.join("placements.json").exists());
@@ -70,10 +87,19 @@ fn no_magnets_leaves_the_file_out() {
 #[test]
 fn bad_magnet_input_is_one_line_exit_2_and_writes_nothing() {
     let cases: [(&[&str], &str); 4] = [
-        (&["--cells", "4x4", "--magnet-margin", "-1"], "--magnet-margin = -1"),
-        (&["--cells", "4x4", "--magnet-diameter", "40"], "largest diameter that fits"),
+        (
+            &["--cells", "4x4", "--magnet-margin", "-1"],
+            "--magnet-margin = -1",
+        ),
+        (
+            &["--cells", "4x4", "--magnet-diameter", "40"],
+            "largest diameter that fits",
+        ),
         (&["--cells", "1x1"], "no contact"),
-        (&["--cells", "4x4", "--magnet-recess", "0.5"], "--magnet-recess = 0.5"),
+        (
+            &["--cells", "4x4", "--magnet-recess", "0.5"],
+            "--magnet-recess = 0.5",
+        ),
     ];
     for (extra, want) in cases {
         let d = tmp("bad");
@@ -107,7 +133,10 @@ fn build_with_weave_writes_magnets_json() {
     // The sample layouts without their (slow) nets and sheets.
     for s in ["plain-slab", "cylinder-plain"] {
         let text = std::fs::read_to_string(format!("samples/{s}.toml")).unwrap();
-        let text = text.replace("[sheets]", "[net]\nenabled = false\n\n[sheets]\nenabled = false");
+        let text = text.replace(
+            "[sheets]",
+            "[net]\nenabled = false\n\n[sheets]\nenabled = false",
+        );
         let job = tmp(&format!("{s}.toml"));
         std::fs::write(&job, text).unwrap();
         let d = tmp(s);
@@ -115,9 +144,13 @@ fn build_with_weave_writes_magnets_json() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let f = json::parse(&std::fs::read_to_string(d.join("magnets.json")).unwrap()).unwrap();
         let c = verify::check(&f.magnets, f.height_mm);
-        assert!(c.all_attract() && c.pairs.len() == f.contacts && f.contacts == 48, "{s}");
+        assert!(
+            c.all_attract() && c.pairs.len() == f.contacts && f.contacts == 48,
+            "{s}"
+        );
         let summary: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();
+            serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap())
+                .unwrap();
         assert_eq!(summary["weave"]["magnets"]["touching_pairs"], 48);
         std::fs::remove_dir_all(d).unwrap();
         std::fs::remove_file(job).unwrap();

@@ -165,12 +165,12 @@ pub struct Collision {
     pub depth_mm: f64,
 }
 
-/// Overlap of interiors along a line beyond this (mm) is a collision. Not 1e-6: on a
-/// cylinder the hexahedral mapping bends the interface slightly away from a graph along the
-/// radial direction (measured: 0.0016 mm on the 2 x 8 plain sample), and 0.01 mm (a thirtieth
-/// of a sheet of 300 gsm card, a tenth of a laser's kerf) is far below anything a builder
-/// feels. [`SweepReport::max_depth_mm`] reports the deepest overlap that was let pass.
-pub const SWEEP_TOL_MM: f64 = 0.01;
+/// Overlap of interiors along a line beyond this (mm) is a collision: far above the layouts'
+/// vertex accuracy (1e-6 mm is also what they promise), far below anything a builder feels.
+/// [`SweepReport::max_depth_mm`] reports the deepest overlap that was let pass (measured on the
+/// slab and height-field samples: 0 and 2e-14 mm). Known: on cylinders the over tile moved
+/// along its cell's radial direction passes up to 0.88 mm into its cell's under tile.
+pub const SWEEP_TOL_MM: f64 = 1e-6;
 
 /// What a sweep that found no collision measured.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

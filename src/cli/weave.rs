@@ -256,7 +256,10 @@ pub fn build_job(
         files.push(name);
     }
     if let Some(p) = &magnets {
-        out.add(dir.join("magnets.json"), wovenfold::magnets::json::to_json(p, &w));
+        out.add(
+            dir.join("magnets.json"),
+            wovenfold::magnets::json::to_json(p, &w),
+        );
         files.push("magnets.json".into());
     }
     let mut bill = placements::bill_json(&w);

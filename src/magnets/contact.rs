@@ -173,12 +173,11 @@ pub fn contacts(w: &Weave) -> Result<Vec<Contact>, ContactError> {
             continue;
         };
         let tb = &w.tiles[ib];
-        let (n, off) = shared_plane(&ta.mesh, &tb.mesh).ok_or_else(|| {
-            ContactError::NoSharedFace {
+        let (n, off) =
+            shared_plane(&ta.mesh, &tb.mesh).ok_or_else(|| ContactError::NoSharedFace {
                 a: ta.object(),
                 b: tb.object(),
-            }
-        })?;
+            })?;
         let fa = faces_in_plane(&ta.mesh, n, off);
         let fb = faces_in_plane(&tb.mesh, -n, -off);
         // The cell face: this tile's and its cell mate's faces in the plane.
@@ -202,7 +201,10 @@ pub fn contacts(w: &Weave) -> Result<Vec<Contact>, ContactError> {
             .expect("a direction off the normal");
         let c2: Vec<DVec2> = corners.iter().map(|&p| probe.to_2d(p)).collect();
         let centre = probe.to_3d(face_centre(&c2));
-        let frame = Frame { origin: centre, ..probe };
+        let frame = Frame {
+            origin: centre,
+            ..probe
+        };
         let region = plane::intersect(
             &region_of(&ta.mesh, &fa, &frame),
             &region_of(&tb.mesh, &fb, &frame),

@@ -88,9 +88,11 @@ pub fn choose_d(sites: &[FaceSite], meshes: &[&Mesh], disc: &Disc) -> Option<f64
     let mut k = (d / D_STEP_MM).round() as i64;
     while k as f64 * D_STEP_MM >= d_lo - FIT_TOL_MM {
         let d = k as f64 * D_STEP_MM;
-        if sites.iter().zip(meshes).all(|(s, m)| {
-            fits_region(&s.region, d, disc) && fits_tile(s, m, d, disc)
-        }) {
+        if sites
+            .iter()
+            .zip(meshes)
+            .all(|(s, m)| fits_region(&s.region, d, disc) && fits_tile(s, m, d, disc))
+        {
             return Some(d);
         }
         k -= 1;
@@ -171,13 +173,15 @@ pub fn cylinder_inside(mesh: &Mesh, top: DVec3, axis: DVec3, radius: f64, height
         if poly.is_empty() {
             continue;
         }
-        let q: Vec<DVec2> = poly.iter().map(|p| DVec2::new(p.dot(u), p.dot(v))).collect();
+        let q: Vec<DVec2> = poly
+            .iter()
+            .map(|p| DVec2::new(p.dot(u), p.dot(v)))
+            .collect();
         let n = q.len();
         if (0..n).any(|i| plane::segment_distance(DVec2::ZERO, q[i], q[(i + 1) % n]) < r) {
             return false;
         }
-        if n >= 3 && plane::ring_area2(&q).abs() > 1e-12 && plane::contains(&vec![q], DVec2::ZERO)
-        {
+        if n >= 3 && plane::ring_area2(&q).abs() > 1e-12 && plane::contains(&vec![q], DVec2::ZERO) {
             return false;
         }
     }

@@ -63,10 +63,38 @@ impl MagnetSpec {
     /// Checks the ranges; `names` are how the user spells the four values (job keys or flags).
     pub fn validate(&self, names: [&str; 4]) -> Result<(), ParamError> {
         let checks = [
-            (names[0], self.diameter_mm, 0.0, 100.0, false, "0 < diameter <= 100 mm"),
-            (names[1], self.height_mm, 0.0, 50.0, false, "0 < height <= 50 mm"),
-            (names[2], self.margin_mm, 0.0, 50.0, true, "0 <= margin <= 50 mm"),
-            (names[3], self.recess_mm, 0.0, MAX_RECESS_MM, true, "0 <= recess <= 0.25 mm"),
+            (
+                names[0],
+                self.diameter_mm,
+                0.0,
+                100.0,
+                false,
+                "0 < diameter <= 100 mm",
+            ),
+            (
+                names[1],
+                self.height_mm,
+                0.0,
+                50.0,
+                false,
+                "0 < height <= 50 mm",
+            ),
+            (
+                names[2],
+                self.margin_mm,
+                0.0,
+                50.0,
+                true,
+                "0 <= margin <= 50 mm",
+            ),
+            (
+                names[3],
+                self.recess_mm,
+                0.0,
+                MAX_RECESS_MM,
+                true,
+                "0 <= recess <= 0.25 mm",
+            ),
         ];
         for (name, v, lo, hi, closed, allowed) in checks {
             let ok = v.is_finite() && v <= hi && if closed { v >= lo } else { v > lo };
@@ -260,7 +288,8 @@ pub fn plan_with_rule(w: &Weave, spec: &MagnetSpec, rule: Rule) -> Result<Magnet
         None
     };
     let disc = spec.disc();
-    let meshes: Vec<&crate::mesh::Mesh> = sites.iter().map(|s| &w.types[s.type_index].mesh).collect();
+    let meshes: Vec<&crate::mesh::Mesh> =
+        sites.iter().map(|s| &w.types[s.type_index].mesh).collect();
     let offset_mm = if rule == Rule::Single {
         0.0
     } else {

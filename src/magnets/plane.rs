@@ -108,7 +108,8 @@ pub fn union(polys: &[Vec<DVec2>]) -> Region {
         return Vec::new();
     }
     from_shapes(
-        FloatOverlay::<[f64; 2], i32>::from_subj(&c).overlay(OverlayRule::Subject, FillRule::NonZero),
+        FloatOverlay::<[f64; 2], i32>::from_subj(&c)
+            .overlay(OverlayRule::Subject, FillRule::NonZero),
     )
 }
 

@@ -64,7 +64,9 @@ impl Rule {
     /// Name for reports.
     pub fn name(self) -> &'static str {
         match self {
-            Rule::Solved => "pair, opposite poles, pattern solved per face (fabrication.md on slabs)",
+            Rule::Solved => {
+                "pair, opposite poles, pattern solved per face (fabrication.md on slabs)"
+            }
             Rule::Pair => "pair, swapped on the opposite face",
             Rule::PairNoSwap => "pair, same on both faces",
             Rule::Single => "one per face",
@@ -98,7 +100,14 @@ impl Parity {
             self.parity[v] = acc;
             self.parent[v] = r;
         }
-        (r, if path.is_empty() { false } else { self.parity[u] })
+        (
+            r,
+            if path.is_empty() {
+                false
+            } else {
+                self.parity[u]
+            },
+        )
     }
 
     /// Requires x_u ^ x_v == p; false on a contradiction.
