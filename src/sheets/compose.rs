@@ -24,6 +24,7 @@ mod dashes;
 mod draw;
 mod footer;
 mod labels;
+pub mod marks;
 mod piece;
 
 pub use dashes::{MIN_DASH_MM, dash_intervals};
