@@ -41,6 +41,7 @@ pub mod assembly;
 pub mod curve;
 pub mod job;
 pub mod loft;
+pub mod magnets;
 pub mod mesh;
 pub mod net;
 pub mod output;
@@ -53,8 +54,6 @@ pub mod tile;
 pub mod tolerance;
 pub mod unfold;
 pub mod weave;
-pub mod magnets;
-pub mod assembly;
 
 /// The documentation figures live in [`render::figures`]; this is their earlier path.
 pub use render::figures;

@@ -25,6 +25,7 @@ mod draw;
 mod fit;
 mod footer;
 mod labels;
+pub mod marks;
 mod piece;
 
 pub use dashes::{MIN_DASH_MM, dash_intervals, valley_dash_intervals};
