@@ -202,7 +202,7 @@ struct Pose {
 }
 
 impl Pose {
-    fn to_net(&self, q: DVec2) -> DVec2 {
+    fn to_net(self, q: DVec2) -> DVec2 {
         let r = DVec2::new(self.rot.x, -self.rot.y).rotate(q - self.t);
         DVec2::new(r.x, -r.y)
     }
@@ -287,6 +287,9 @@ fn pose(net: &Net, piece: usize, outer: &[DVec2], dashes: &[(DVec2, DVec2)]) -> 
     }
 }
 
+/// Number text -> (side found, seam index) of every printing, per copy of a net.
+type Found = BTreeMap<String, Vec<(usize, usize)>>;
+
 /// Checks the numbers of every part of every sheet in `dir` against the nets (`nets`: part id
 /// prefix -> net). Returns the numbers checked.
 fn check_sheets(dir: &Path, nets: &BTreeMap<String, Net>) -> usize {
@@ -302,8 +305,7 @@ fn check_sheets(dir: &Path, nets: &BTreeMap<String, Net>) -> usize {
     sheets.sort();
     assert!(!sheets.is_empty(), "{}: no sheets", dir.display());
     // (net prefix, copy) -> number text -> [(side found, seam index)]
-    let mut seen: BTreeMap<(String, usize), BTreeMap<String, Vec<(usize, usize)>>> =
-        BTreeMap::new();
+    let mut seen: BTreeMap<(String, usize), Found> = BTreeMap::new();
     for sheet in &sheets {
         let svg = std::fs::read_to_string(sheet).unwrap();
         let g = groups(&svg);
@@ -507,11 +509,9 @@ fn default_kit_numbers_pair_on_every_part() {
     }
     assert_eq!(prev.len(), net.seams.len());
     // The print profile and the tabs placement keep every pair too.
-    for args in [["--labels", "tabs"]] {
-        let d2 = tempfile::tempdir().unwrap();
-        build(&args, d2.path());
-        check_sheets(d2.path(), &nets);
-    }
+    let d2 = tempfile::tempdir().unwrap();
+    build(&["--labels", "tabs"], d2.path());
+    check_sheets(d2.path(), &nets);
 }
 
 #[test]

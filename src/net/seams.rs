@@ -138,10 +138,10 @@ pub fn number_seams(net: &Net) -> Vec<Seam> {
     };
     let mut succ: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut pred_count = vec![0usize; n];
-    for i in 0..n {
+    for (i, out) in succ.iter_mut().enumerate() {
         for j in near(i) {
             if follows(i, j) {
-                succ[i].push(j);
+                out.push(j);
                 pred_count[j] += 1;
             }
         }

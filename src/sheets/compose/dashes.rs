@@ -80,7 +80,7 @@ pub fn valley_dash_intervals(
     web: [f64; 2],
 ) -> Vec<(f64, f64)> {
     let plain = dash_intervals(len, dash, gap, bridge, web);
-    if plain.is_empty() || !(dash > 0.0) {
+    if plain.is_empty() || dash.is_nan() || dash <= 0.0 {
         return plain;
     }
     let gap = if gap > 0.0 { gap } else { VALLEY_GAP_MM };
@@ -89,7 +89,7 @@ pub fn valley_dash_intervals(
     let avail = e0 - s0;
     // m = 2k + 1 dashes: k + 1 long (>= dash), k short, 2k gaps.
     let k = ((avail - dash) / (dash + short + 2.0 * gap) + COUNT_SLACK).floor();
-    if !(k >= 1.0) {
+    if k.is_nan() || k < 1.0 {
         return plain;
     }
     let long = (avail - k * short - 2.0 * k * gap) / (k + 1.0);

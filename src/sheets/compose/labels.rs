@@ -140,6 +140,9 @@ impl PlacedLabel {
     }
 }
 
+/// A chosen spot: centre, baseline direction, glyph-top direction, size, leader line.
+type Spot = (DVec2, DVec2, DVec2, f64, Option<[DVec2; 2]>);
+
 /// The placement of every label of a net.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Placement {
@@ -363,7 +366,7 @@ pub fn place_labels(
         };
         // 1 and 2: on an edge of the side, in its face or its tab.
         let tab_first = mode == LabelMode::Tabs;
-        let mut choice: Option<(DVec2, DVec2, DVec2, f64, Option<[DVec2; 2]>)> = None;
+        let mut choice: Option<Spot> = None;
         'edge: for on_tab in [tab_first, !tab_first] {
             for &size in &sizes {
                 for t in LABEL_POSITIONS {
