@@ -448,14 +448,15 @@ fn piece_larger_than_the_sheet_names_piece_and_sizes() {
     let inp = input(
         vec![("warp".into(), net(Scheme::Corner, 0), 1)],
         "cardstock-300gsm",
-        "120x90",
+        "50x40",
         "boxes",
     );
+    // A face of the 50 mm tile fits a 40 x 30 mm area in no rotation: splitting cannot help.
     let e = compose(&inp).unwrap_err();
     assert!(matches!(e, ComposeError::PieceTooLarge { .. }), "{e:?}");
     let msg = e.to_string();
     assert!(
-        msg.contains("\"warp-1\"") && msg.contains("120 x 90 mm") && msg.contains("110.0 x 80.0"),
+        msg.contains("\"warp-1") && msg.contains("50 x 40 mm") && msg.contains("40.0 x 30.0"),
         "{msg}"
     );
     if let ComposeError::PieceTooLarge {
@@ -465,7 +466,7 @@ fn piece_larger_than_the_sheet_names_piece_and_sizes() {
     } = e
     {
         assert!(
-            part_w_mm.max(part_h_mm) > 120.0,
+            part_w_mm.max(part_h_mm) > 40.0,
             "the piece's own size is named"
         );
     }
