@@ -7,7 +7,7 @@ use crate::render::canvas::{Anchor, Canvas, Pen};
 use crate::render::load::weave_scene;
 use crate::render::paint::{MESH_RGB, Paint, WARP_RGB, WEFT_RGB};
 use crate::render::{Render, Scene, View};
-use glam::{DMat4, DVec2};
+use glam::DVec2;
 
 /// Length of the print-scale bar (mm).
 pub const SCALE_BAR_MM: f64 = 50.0;
@@ -95,7 +95,6 @@ fn picture(c: &mut Canvas, kit: &Kit, rect: [f64; 4]) {
         (None, Some(t)) => Scene::from_mesh(t.mesh, &t.label, Paint::solid(MESH_RGB)),
         (None, None) => return,
     };
-    let _ = DMat4::IDENTITY;
     let r = Render::new(&scene, View::iso());
     let frame = r.fit(rect, 2.0);
     r.draw(c, &frame, &|i| Some(scene.objects[i].paint));

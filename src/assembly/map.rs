@@ -39,8 +39,7 @@ pub fn draw_glyph(c: &mut Canvas, at: DVec2, dir: DVec2, up: bool, len: f64, col
 }
 
 /// Adds the pattern map page.
-pub fn map_page(doc: &mut Doc, kit: &Kit, w: &Weave) {
-    let _ = kit;
+pub fn map_page(doc: &mut Doc, _kit: &Kit, w: &Weave) {
     let left = doc.left();
     let width = doc.content_width();
     let bottom = doc.bottom();

@@ -11,7 +11,7 @@
 //! the magnets helper's sweep test (src/assembly/order.rs) checks this by sweeping.
 
 use super::Kit;
-use super::page::{BODY_MM, Doc, GREY, SMALL_MM};
+use super::page::{BODY_MM, Doc, SMALL_MM};
 use super::turn::describe;
 use crate::render::bsp::Frame;
 use crate::render::canvas::{Anchor, Canvas, Pen};
@@ -90,7 +90,12 @@ pub fn step_view(w: &Weave) -> View {
 /// Draws the sliding arrow of a new tile.
 fn slide_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, t: &Placed) {
     let d = slide_direction(w, t);
-    let len = w.cell_mm * if w.spec.layout == LayoutKind::Cylinder { 0.5 } else { 0.9 };
+    let len = w.cell_mm
+        * if w.spec.layout == LayoutKind::Cylinder {
+            0.5
+        } else {
+            0.9
+        };
     let tip = centre(t) - d * (w.cell_mm * 0.55);
     let tail = tip - d * len;
     let (a, b) = (frame.map(tail), frame.map(tip));
@@ -112,7 +117,12 @@ fn summary(w: &Weave, s: &Step) -> Vec<String> {
         } else {
             describe(&t.transform)
         };
-        let key = (t.over, w.types[t.type_index].label.clone(), t.thread.name(), turn);
+        let key = (
+            t.over,
+            w.types[t.type_index].label.clone(),
+            t.thread.name(),
+            turn,
+        );
         groups
             .entry(key)
             .or_default()
@@ -223,14 +233,16 @@ pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
                         DVec2::new(x, ty),
                         SMALL_MM,
                         Anchor::Start,
-                        &format!("... and {} more groups: see the pattern map", lines.len() - k),
+                        &format!(
+                            "... and {} more groups: see the pattern map",
+                            lines.len() - k
+                        ),
                     );
                     break;
                 }
                 c.text(DVec2::new(x, ty), SMALL_MM, Anchor::Start, "-");
                 ty = c.paragraph(DVec2::new(x + 3.0, ty), SMALL_MM, tw - 3.0, line) + 0.8;
             }
-            let _ = GREY;
             for &i in &s.tiles {
                 placed[i] = true;
             }

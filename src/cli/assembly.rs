@@ -42,8 +42,7 @@ fn sheets_of(report: Option<&ComposeReport>, label: &str) -> Vec<usize> {
 }
 
 /// The job's name as printed: its file name, or "default job".
-pub fn job_name(job: &Job, source: Option<&Path>) -> String {
-    let _ = job;
+pub fn job_name(_job: &Job, source: Option<&Path>) -> String {
     match source {
         Some(p) => format!(
             "job {}",
