@@ -471,6 +471,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
                 colours: &colours,
                 stroke_mm: print.stroke_mm,
                 legend: false,
+                footer: true,
             },
         )
     });
