@@ -7,6 +7,7 @@ use lopdf::{Document, Object};
 use std::path::Path;
 use std::process::Command;
 use wovenfold::net::Net;
+use wovenfold::sheets::compose::ComposeOptions;
 use wovenfold::sheets::kit::{SheetFiles, SheetsRequest, make_sheets};
 use wovenfold::unfold::{UnfoldOptions, unfold};
 use wovenfold::{Tile, TileParams};
@@ -33,6 +34,7 @@ fn request(net: Net, copies: usize, profile: &str) -> SheetsRequest {
         params_text: vec!["a=0.8 b=0.5 limit x0 cell 50 mm".into()],
         pdf: true,
         valleys_from_back: false,
+        options: ComposeOptions::default(),
     }
 }
 
