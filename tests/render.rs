@@ -271,6 +271,7 @@ fn weave_dir(dir: &Path) {
         "3x3",
         "--size",
         "20",
+        "--no-magnets",
         "-o",
         dir.to_str().unwrap(),
     ]);

@@ -524,6 +524,9 @@ fn sample_kits_numbers_pair_on_every_part() {
     samples.sort();
     for path in samples {
         let text = std::fs::read_to_string(&path).unwrap();
+        if text.contains("[loft]") {
+            continue; // stacked slices have no seams (tests/loft_cli.rs builds these samples)
+        }
         let dir = tempfile::tempdir().unwrap();
         build(&[path.to_str().unwrap()], dir.path());
         let mut nets = BTreeMap::new();

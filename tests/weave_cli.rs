@@ -193,11 +193,11 @@ fn weave_samples_build_with_a_net_per_type_and_labelled_copies() {
         }
         assert_eq!(v["sheets"]["parts"].as_u64().unwrap(), parts, "{name}");
         // Part labels carry the type label: the last copy of the first type is on a sheet.
-        let last = format!("A #{}", bill[0]["count"]);
+        // Part names read `A a0.8 b0.5 n0 40mm #32`: the type label, the parameters, the copy.
+        let last = format!("#{}<", bill[0]["count"]);
         let found = (1..=v["sheets"]["sheets"].as_u64().unwrap()).any(|k| {
-            std::fs::read_to_string(out.join(format!("sheet-{k:02}.svg")))
-                .unwrap()
-                .contains(&last)
+            let svg = std::fs::read_to_string(out.join(format!("sheet-{k:02}.svg"))).unwrap();
+            svg.split(">A ").skip(1).any(|t| t.contains(&last))
         });
         assert!(found, "{name}: no part labelled {last}");
         assert!(out.join("placements.json").exists() && out.join("assembly.obj").exists());

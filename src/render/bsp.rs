@@ -60,6 +60,7 @@ fn side(s: &[DVec3; 3], p: DVec3) -> f64 {
     -orient3d(c3(s[0]), c3(s[1]), c3(s[2]), c3(p))
 }
 
+#[allow(clippy::large_enum_variant)] // built and matched at once, never stored in bulk
 enum Split {
     On,
     Front,
@@ -161,6 +162,7 @@ fn score(frags: &[Fragment], plane: &[DVec3; 3]) -> (usize, usize) {
     (splits, front.abs_diff(back))
 }
 
+#[allow(clippy::type_complexity)] // a work stack of (fragments, parent link)
 fn build(all: Vec<Fragment>) -> (Vec<Node>, usize) {
     let mut nodes: Vec<Node> = Vec::new();
     let mut work: Vec<(Vec<Fragment>, Option<(usize, bool)>)> = vec![(all, None)];

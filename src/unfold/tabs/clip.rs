@@ -128,10 +128,19 @@ impl GlueRegion {
                     on.push(t);
                 }
             }
-            let base = on.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-                - on.iter().copied().fold(f64::INFINITY, f64::min);
             let poly = clean(poly);
-            if poly.len() < 3 || on.len() < 2 || base < min_base {
+            if poly.len() < 3 || on.len() < 2 {
+                continue;
+            }
+            // The base is the longest polygon edge lying on the hinge line: a tab that meets
+            // its edge only at isolated points would be a loose part once cut.
+            let on_line = |p: DVec2| (p - a).perp_dot(d).abs() <= ON_EDGE_MM;
+            let n = poly.len();
+            let base = (0..n)
+                .filter(|&i| on_line(poly[i]) && on_line(poly[(i + 1) % n]))
+                .map(|i| poly[i].distance(poly[(i + 1) % n]))
+                .fold(0.0, f64::max);
+            if base < min_base || !simple(&poly) {
                 continue;
             }
             let area = 0.5 * signed_area2(&poly);
@@ -149,6 +158,47 @@ impl GlueRegion {
         }
         best.map(|(_, p)| p)
     }
+}
+
+/// True when no two non-adjacent edges of the closed polygon come within [`ON_EDGE_MM`] of
+/// each other (snapping points onto the hinge can make a clipped tab touch itself).
+fn simple(poly: &[DVec2]) -> bool {
+    let n = poly.len();
+    let seg_dist = |p: DVec2, a: DVec2, b: DVec2| {
+        let ab = b - a;
+        let t = if ab.length_squared() > 0.0 {
+            ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        p.distance(a + ab * t)
+    };
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        for j in i + 1..n {
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            let (c, e) = (poly[j], poly[(j + 1) % n]);
+            let o1 = robust::orient2d(pt(a), pt(b), pt(c));
+            let o2 = robust::orient2d(pt(a), pt(b), pt(e));
+            let o3 = robust::orient2d(pt(c), pt(e), pt(a));
+            let o4 = robust::orient2d(pt(c), pt(e), pt(b));
+            let crosses = o1 * o2 < 0.0 && o3 * o4 < 0.0;
+            let near = seg_dist(a, c, e)
+                .min(seg_dist(b, c, e))
+                .min(seg_dist(c, a, b))
+                .min(seg_dist(e, a, b));
+            if crosses || near <= ON_EDGE_MM {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+fn pt(p: DVec2) -> robust::Coord<f64> {
+    robust::Coord { x: p.x, y: p.y }
 }
 
 /// Drops repeated points and points on a straight line between their neighbours (i_overlay
