@@ -33,18 +33,6 @@ pub fn is_symmetry(mesh: &Mesh, s: DMat4) -> bool {
     })
 }
 
-fn role(n: DVec3) -> i32 {
-    let a = n.abs();
-    let c = if a.x >= a.y && a.x >= a.z {
-        n.x
-    } else if a.y >= a.z {
-        n.y
-    } else {
-        n.z
-    };
-    if c >= 0.0 { 1 } else { -1 }
-}
-
 /// The transform each tile carries its pockets by.
 pub fn carriers(w: &Weave, contacts: &[Contact]) -> Vec<DMat4> {
     let sym: Vec<bool> = w
@@ -73,7 +61,7 @@ pub fn carriers(w: &Weave, contacts: &[Contact]) -> Vec<DMat4> {
                 _ => DVec3::Z,
             };
             let zeta = if (r * DVec3::Z).dot(up) >= 0.0 { 1 } else { -1 };
-            if role(r.transpose() * n) * zeta != want {
+            if super::site::role_of(r.transpose() * n) * zeta != want {
                 eff[tile] = t.transform * half_turn_z();
             }
         }

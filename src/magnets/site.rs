@@ -68,7 +68,7 @@ pub enum SiteError {
     },
 }
 
-fn role_of(n: DVec3) -> i8 {
+pub(super) fn role_of(n: DVec3) -> i8 {
     let a = n.abs();
     let c = if a.x >= a.y && a.x >= a.z {
         n.x
