@@ -27,6 +27,7 @@ pub use shape::{
 };
 
 use glam::DVec2;
+use std::collections::HashMap;
 use search::{Frame, Sheet, Strategy};
 use shape::{Oriented, Prepared};
 
@@ -375,7 +376,17 @@ fn frame_for(prepared: &[Prepared], o: &NestOptions) -> Frame {
     }
 }
 
+/// What has been placed on a sheet, in order: (class, rotation index, translation bits). Two
+/// sheets with the same history are in the same state (raster, triangles and boxes), so a
+/// search on one gives the answer for the other.
+type History = Vec<(usize, usize, [u64; 2])>;
+
 /// One bottom-left fill pass in `order` with gravity `g`; placements in input order.
+///
+/// [`best_on`] is a pure function of a sheet's history and the class searched for (the scan
+/// cursors only skip positions already known to be taken), so its answers are memoised: a kit
+/// of many copies of a few nets fills its later sheets exactly as its first ones without
+/// searching again, with byte-identical placements.
 fn fill(
     prepared: &[Prepared],
     orients: &[Vec<Oriented>],
@@ -384,35 +395,48 @@ fn fill(
     g: Strategy,
 ) -> Vec<Placed> {
     let usable = (frame.w - 2.0 * frame.margin) * (frame.h - 2.0 * frame.margin);
-    let mut sheets: Vec<Sheet> = Vec::new();
+    let mut sheets: Vec<(Sheet, History)> = Vec::new();
+    // Per sheet, the classes known not to fit on it. A sheet only ever gains parts, so its free
+    // space only shrinks: a class that found no place once never finds one later.
+    let mut closed: Vec<Vec<usize>> = Vec::new();
+    let mut memo: HashMap<(History, usize), Option<(usize, DVec2)>> = HashMap::new();
+    let mut search = |sheet: &mut Sheet, history: &History, class: usize| {
+        memo.entry((history.clone(), class))
+            .or_insert_with(|| best_on(sheet, frame, &orients[class], class, g))
+            .to_owned()
+    };
     let mut placed: Vec<Option<Placed>> = vec![None; prepared.len()];
     for &pi in order {
         let part = &prepared[pi];
         let class = part.class;
         let mut spot = None;
-        for (s, sheet) in sheets.iter_mut().enumerate() {
-            if usable - sheet.area < part.area {
+        for (s, (sheet, history)) in sheets.iter_mut().enumerate() {
+            if usable - sheet.area < part.area || closed[s].contains(&class) {
                 continue;
             }
-            if let Some(found) = best_on(sheet, frame, &orients[class], class, g) {
+            if let Some(found) = search(sheet, history, class) {
                 spot = Some((s, found));
                 break;
             }
+            closed[s].push(class);
         }
         let (s, (ri, p)) = match spot {
             Some(x) => x,
             None => {
                 let mut sheet = Sheet::new(frame);
                 // Always succeeds: the part was checked to fit an empty sheet.
-                let Some(found) = best_on(&mut sheet, frame, &orients[class], class, g) else {
+                let Some(found) = search(&mut sheet, &Vec::new(), class) else {
                     continue;
                 };
-                sheets.push(sheet);
+                sheets.push((sheet, Vec::new()));
+                closed.push(Vec::new());
                 (sheets.len() - 1, found)
             }
         };
         let o = &orients[class][ri];
-        sheets[s].place(frame, o, p, part.area);
+        let (sheet, history) = &mut sheets[s];
+        sheet.place(frame, o, p, part.area);
+        history.push((class, ri, [p.x.to_bits(), p.y.to_bits()]));
         placed[pi] = Some(Placed {
             part: pi,
             sheet: s,
