@@ -27,9 +27,10 @@ pub use shape::{
 };
 
 use glam::DVec2;
-use std::collections::HashMap;
+use rayon::prelude::*;
 use search::{Frame, Sheet, Strategy};
 use shape::{Oriented, Prepared};
+use std::collections::HashMap;
 
 /// Default margin between the parts and the sheet edge (mm), as for printed sheets.
 pub const DEFAULT_MARGIN_MM: f64 = 10.0;
@@ -295,9 +296,13 @@ fn run(parts: &[Part], prepared: &[Prepared], opts: &NestOptions) -> Result<Nest
             .then(a.cmp(&b))
     });
     let areas: Vec<f64> = prepared.iter().map(|p| p.area).collect();
+    // The gravities are independent searches: run them in parallel, compare them in order.
+    let fills: Vec<Vec<Placed>> = Strategy::ALL
+        .par_iter()
+        .map(|&g| fill(prepared, &orients, &frame, &order, g))
+        .collect();
     let mut best: Option<Nesting> = None;
-    for g in Strategy::ALL {
-        let placed = fill(prepared, &orients, &frame, &order, g);
+    for placed in fills {
         let sheets = placed.iter().map(|p| p.sheet + 1).max().unwrap_or(0);
         let utilisation = utilisation(&placed, &areas, sheets, opts);
         let cand = Nesting {

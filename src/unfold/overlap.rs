@@ -9,7 +9,7 @@
 //! triangle against triangle.
 
 use glam::DVec2;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// Penetration depth (mm) below which contact is touching, not overlapping: 1 nm, nine orders
 /// of magnitude above the rounding of net coordinates (about 1e-13 mm on a 1 m sheet) and four
@@ -73,7 +73,8 @@ pub const MAX_CELLS: i64 = 256;
 pub struct Grid {
     cell: f64,
     items: Vec<Item>,
-    map: HashMap<(i64, i64), Vec<u32>>,
+    /// Cell -> triangle ids (Fx hashing: the map is only probed, never iterated).
+    map: FxHashMap<(i64, i64), Vec<u32>>,
     /// Triangles covering more than [`MAX_CELLS`] cells.
     big: Vec<u32>,
     eps: f64,
@@ -89,7 +90,7 @@ impl Grid {
                 1.0
             },
             items: Vec::new(),
-            map: HashMap::new(),
+            map: FxHashMap::default(),
             big: Vec::new(),
             eps,
         }
