@@ -201,7 +201,35 @@ fn weave_samples_build_with_a_net_per_type_and_labelled_copies() {
         });
         assert!(found, "{name}: no part labelled {last}");
         assert!(out.join("placements.json").exists() && out.join("assembly.obj").exists());
+        preview_is_the_assembled_object(&name, &out, tiles as usize);
     }
+}
+
+/// `preview.svg` is in mm and draws every tile in its thread's colour; `preview.png` is a PNG
+/// of the same picture at 8 px per mm.
+fn preview_is_the_assembled_object(name: &str, out: &std::path::Path, tiles: usize) {
+    let svg = std::fs::read_to_string(out.join("preview.svg")).unwrap();
+    let tag = &svg[svg.find("<svg").unwrap()..];
+    let tag = &tag[..tag.find('>').unwrap()];
+    let number = |attr: &str| -> f64 {
+        let at = tag.find(&format!("{attr}=\"")).unwrap() + attr.len() + 2;
+        let v = &tag[at..];
+        v[..v.find("mm").unwrap()].parse().unwrap()
+    };
+    let (w_mm, h_mm) = (number("width"), number("height"));
+    assert!(svg.contains(&format!("{tiles} tiles")), "{name}: caption");
+    let png = std::fs::read(out.join("preview.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{name}");
+    let be = |i: usize| u32::from_be_bytes(png[i..i + 4].try_into().unwrap()) as f64;
+    let (w_px, h_px) = (be(16), be(20));
+    assert!(
+        (w_px - (w_mm * 8.0).round()).abs() <= 1.0,
+        "{name}: {w_px} px vs {w_mm} mm"
+    );
+    assert!(
+        (h_px - (h_mm * 8.0).round()).abs() <= 1.0,
+        "{name}: {h_px} px vs {h_mm} mm"
+    );
 }
 
 #[test]

@@ -144,6 +144,29 @@ pub fn summary_json(w: &Weave, files: &[String], seconds: Option<f64>) -> serde_
     v
 }
 
+/// `preview.svg` and `preview.png`: the assembled weave in the iso view.
+pub fn preview_files(w: &Weave, job_name: &str) -> Result<Vec<(String, Vec<u8>)>, CliError> {
+    use wovenfold::render::picture::{Highlight, picture};
+    use wovenfold::render::{View, png, svg};
+    let caption = format!(
+        "{job_name}: {} {} weave, {} x {} cells of {} mm, {} tiles",
+        w.spec.layout.name(),
+        w.spec.pattern.spec,
+        w.spec.cols,
+        w.spec.rows,
+        wovenfold::sheets::compose::fmt_mm(w.cell_mm),
+        w.tiles.len()
+    );
+    let scene = wovenfold::render::load::weave_scene(w);
+    let canvas = picture(&scene, View::iso(), &Highlight::All, &caption);
+    let text = svg::canvas_svg(&canvas);
+    let png = png::svg_to_png(&text, super::render::PNG_PX_PER_MM).map_err(CliError::failed)?;
+    Ok(vec![
+        ("preview.svg".into(), text.into_bytes()),
+        ("preview.png".into(), png),
+    ])
+}
+
 pub fn run(c: WeaveCmd) -> CliResult {
     let t0 = Instant::now();
     let params = c.tile.params()?;
@@ -262,6 +285,11 @@ pub fn build_job(
             wovenfold::magnets::json::to_json(p, &w),
         );
         files.push("magnets.json".into());
+    }
+    // The finished object, pictured (iso view, hidden surfaces removed, warp and weft coloured).
+    for (name, bytes) in preview_files(&w, job_name)? {
+        out.add(dir.join(&name), bytes);
+        files.push(name);
     }
     let mut bill = placements::bill_json(&w);
     let mut nets_json = serde_json::Value::Null;
