@@ -281,6 +281,8 @@ pub fn build_job(
             .collect();
         bars.finish();
         let mut nets = Vec::new();
+        // Magnet pocket marks per type net (drawn on the back of the sheets).
+        let mut pockets = Vec::new();
         let mut type_nets = Vec::new();
         let mut per_type = Vec::new();
         for (k, (t, u)) in w.types.iter().zip(unfolded).enumerate() {
@@ -323,6 +325,18 @@ pub fn build_job(
                 "type": t.label,
                 "summary": super::unfold::summary_json(&u, None),
             }));
+            if let Some(p) = &magnets {
+                let mine: Vec<_> = p
+                    .pockets
+                    .iter()
+                    .filter(|pk| pk.type_index == k)
+                    .cloned()
+                    .collect();
+                let r = 0.5 * p.spec.diameter_mm;
+                pockets.push(wovenfold::sheets::compose::marks::pocket_marks(
+                    &u.net, &u.mesh, &mine, r,
+                ));
+            }
             type_nets.push(super::assembly::TypeNet {
                 label: t.label.clone(),
                 net: u.net.clone(),
@@ -364,7 +378,8 @@ pub fn build_job(
                 valleys_from_back: job.sheets.valleys_back,
                 options: job.sheets.compose_options(),
             };
-            let sf = wovenfold::sheets::kit::make_sheets(&req).map_err(CliError::input)?;
+            let sf = wovenfold::sheets::kit::make_sheets_with_pockets(&req, &pockets)
+                .map_err(CliError::input)?;
             files.extend(super::sheets::add_files(out, dir, &sf));
             sheets_json = wovenfold::sheets::kit::report_json(&sf);
             report = Some(sf.report);

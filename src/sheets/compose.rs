@@ -14,6 +14,10 @@
 //!   (mountain), and light tab fills;
 //! - etch: edge-match numbers on both sides of every glued seam ([`seam_labels`]), inside the
 //!   face next to the edge, along it and upright where possible; a part label;
+//! - pocket marks ([`marks`], with [`compose_with_pockets`]): a circle of the magnet's
+//!   diameter and the pole letter per pocket, on their own layer (moved to the back of the
+//!   sheet by `sheets::kit`: the inside of the tile), or for materials thicker than
+//!   [`marks::HOLES_ABOVE_MM`] the pocket cut as a kerf-compensated hole (inner cut);
 //! - annotation: the reference bar, the job's key parameters and (print) the legend, in a band
 //!   below the parts (or in a free spot when a part needs the full height).
 //!
@@ -157,6 +161,10 @@ pub struct ComposeReport {
     /// Gaps between flaps narrower than the kerf, closed by compensation (per part): the
     /// waste behind is cut as a hole, the flaps stay joined by a sliver to part by hand.
     pub closed_gaps: usize,
+    /// Magnet pockets drawn as marks (per part).
+    pub pocket_marks: usize,
+    /// Magnet pockets cut as holes (per part).
+    pub pocket_holes: usize,
     /// Notes for the user (fallbacks taken).
     pub notes: Vec<String>,
 }
@@ -307,11 +315,23 @@ struct Job<'a> {
     copy: usize,
     piece: usize,
     geom: &'a PieceGeom,
+    marks: &'a [marks::MarkLayout],
 }
 
 /// Composes the sheets of a job. Nothing is drawn unless everything fits.
 pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
+    compose_with_pockets(input, &[])
+}
+
+/// [`compose`] with magnet pockets: `pockets[k]` are the marks of net `k` of the input (from
+/// [`marks::pocket_marks`]; missing entries have none). They follow their faces when a piece
+/// is split to fit the sheet, and edge-match numbers keep clear of them.
+pub fn compose_with_pockets(
+    input: &ComposeInput,
+    pockets: &[Vec<marks::PocketMark>],
+) -> Result<Composition, ComposeError> {
     check_options(&input.options)?;
+    let original = input;
     let kerf_mm = if input.profile.print {
         0.0
     } else {
@@ -333,11 +353,24 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
         nets: fitted,
         ..input.clone()
     };
+    let holes = !input.profile.print && input.material.thickness_mm > marks::HOLES_ABOVE_MM;
+    let layouts: Vec<Vec<marks::MarkLayout>> = input
+        .nets
+        .iter()
+        .enumerate()
+        .map(|(k, (_, net, _))| {
+            let m = pockets
+                .get(k)
+                .map(|v| marks::remap(v, &original.nets[k].1, net))
+                .unwrap_or_default();
+            marks::layout_marks(net, &m, holes)
+        })
+        .collect();
     // Geometry per (net, piece), shared by the copies.
     let mut ids: Vec<String> = Vec::new();
     let mut geoms: Vec<Vec<PieceGeom>> = Vec::new();
     let mut label_notes: Vec<String> = Vec::new();
-    for (tile, net, copies) in &input.nets {
+    for (ni, (tile, net, copies)) in input.nets.iter().enumerate() {
         let id = id_form(tile);
         if ids.contains(&id) {
             return Err(ComposeError::DuplicateTile {
@@ -376,11 +409,14 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
                     piece::part_label(&net.pieces[p], &text, o.part_label_mm)
                 })
                 .collect();
-            let reserved: Vec<_> = part_labels
+            let mut reserved: Vec<_> = part_labels
                 .iter()
                 .enumerate()
                 .filter_map(|(p, l)| l.map(|l| (p, l.glyph_box)))
                 .collect();
+            for m in &layouts[ni] {
+                reserved.extend(m.bounds().into_iter().map(|b| (m.mark.piece, b)));
+            }
             let labels = place_labels(net, seam_labels(net), o.label_mm, o.labels, &reserved);
             if labels.crowded > 0 {
                 label_notes.push(format!(
@@ -427,6 +463,7 @@ pub fn compose(input: &ComposeInput) -> Result<Composition, ComposeError> {
                     copy,
                     piece,
                     geom,
+                    marks: &layouts[ni],
                 });
             }
         }
@@ -650,10 +687,15 @@ fn layout(
         })
         .collect();
     let (mut undashed, mut slits, mut closed_gaps) = (0, 0, 0);
+    let (mut pocket_marks, mut pocket_holes) = (0, 0);
     let mut reports = Vec::with_capacity(jobs.len());
     let mut area = vec![0.0; sheets];
     for (j, pl) in jobs.iter().zip(&nesting.placed) {
         undashed += draw_part(&mut drawings[pl.sheet], j.geom, pl, &j.id, &j.label, input);
+        let mine = || j.marks.iter().filter(|m| m.mark.piece == j.piece);
+        marks::draw_marks(&mut drawings[pl.sheet], mine(), pl, &j.id, kerf_mm);
+        pocket_holes += mine().filter(|m| m.hole).count();
+        pocket_marks += mine().filter(|m| !m.hole).count();
         slits += j.geom.slits.len();
         closed_gaps += j.geom.closed_gaps.len();
         let a = j.geom.cut.area();
@@ -750,6 +792,8 @@ fn layout(
             folds_without_dashes: undashed,
             slits,
             closed_gaps,
+            pocket_marks,
+            pocket_holes,
             notes,
         },
     })

@@ -14,6 +14,9 @@ use serde::Serialize;
 pub enum Operation {
     /// Engraving / etching of labels and numbers (done first).
     Etch,
+    /// Magnet pocket marks (a circle and the pole letter, etched or printed), on the side of
+    /// the sheet that ends inside the tile: the mirrored back sheet (see `sheets::kit`).
+    PocketMark,
     /// Score or perforation of mountain folds.
     FoldMountain,
     /// Score or perforation of valley folds.
@@ -33,8 +36,9 @@ pub enum Operation {
 impl Operation {
     /// All operations in cut order (etch and score first, inner cuts, outer cuts last), then
     /// the never-cut layers.
-    pub const ORDER: [Operation; 8] = [
+    pub const ORDER: [Operation; 9] = [
         Operation::Etch,
+        Operation::PocketMark,
         Operation::FoldMountain,
         Operation::FoldValley,
         Operation::TabHinge,
@@ -48,6 +52,7 @@ impl Operation {
     pub fn id(self) -> &'static str {
         match self {
             Operation::Etch => "etch",
+            Operation::PocketMark => "pocket-mark",
             Operation::FoldMountain => "fold-mountain",
             Operation::FoldValley => "fold-valley",
             Operation::TabHinge => "tab-hinge",

@@ -1,7 +1,10 @@
 //! The sheets stage end to end: nets + names of material, sheet and profile -> SVG sheets and a
 //! PDF, in memory. The `sheets` command and the `build` job both call [`make_sheets`].
 
-use super::compose::{ComposeError, ComposeInput, ComposeOptions, ComposeReport, compose};
+use super::compose::marks::PocketMark;
+use super::compose::{
+    ComposeError, ComposeInput, ComposeOptions, ComposeReport, compose_with_pockets,
+};
 use super::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use super::material::{Catalogue, MaterialError};
 use super::{pdf, svg};
@@ -43,7 +46,8 @@ pub struct SheetsRequest {
 pub struct SheetFiles {
     /// One SVG document per sheet, in order.
     pub svgs: Vec<String>,
-    /// With `valleys_from_back`: the mirrored back of each sheet (valley folds only).
+    /// With `valleys_from_back` or magnet pockets: the mirrored back of each sheet (valley
+    /// folds with `valleys_from_back`, the pocket marks: the inside of the tiles).
     pub backs: Vec<String>,
     /// The PDF of all sheets, if requested.
     pub pdf: Option<Vec<u8>>,
@@ -83,6 +87,24 @@ pub fn hex_rgb(s: &str) -> [u8; 3] {
 
 /// Composes and renders the sheets.
 pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
+    make_sheets_with_pockets(req, &[])
+}
+
+/// True when the drawing holds magnet pocket marks (they go on the back of the sheet).
+fn has_marks(d: &Drawing) -> bool {
+    d.paths.iter().any(|p| p.op == Operation::PocketMark)
+        || d.texts.iter().any(|t| t.op == Operation::PocketMark)
+}
+
+/// [`make_sheets`] with magnet pockets: `pockets[k]` are the marks of `req.nets[k]` (see
+/// [`super::compose::compose_with_pockets`]). The marks go on the inside of the tiles, the
+/// back of the sheet: laser jobs get a mirrored back sheet per sheet (with registration
+/// holes, as for valleys scored from the back), printed jobs a mirrored back page after each
+/// sheet (double-sided printing), in the SVGs and the PDF alike.
+pub fn make_sheets_with_pockets(
+    req: &SheetsRequest,
+    pockets: &[Vec<PocketMark>],
+) -> Result<SheetFiles, SheetsError> {
     let mut cat = Catalogue::builtin();
     for f in &req.catalogues {
         cat.merge_file(f)?;
@@ -99,13 +121,19 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
         params_text: req.params_text.clone(),
         options: req.options,
     };
-    let comp = compose(&input)?;
-    let split = req.valleys_from_back && !profile.print;
+    let comp = compose_with_pockets(&input, pockets)?;
+    let valleys = req.valleys_from_back && !profile.print;
+    // Every sheet gets a back when any has one, so that back N belongs to sheet N.
+    let split = valleys || comp.drawings.iter().any(has_marks);
     let mut svgs = Vec::new();
     let mut backs = Vec::new();
     for (i, d) in comp.drawings.iter().enumerate() {
-        if split {
-            let (front, back) = valleys_to_back(d, i + 1, sheet.margin_mm);
+        if split && profile.print {
+            let (front, back) = print_back(d, i + 1, sheet.margin_mm);
+            svgs.push(svg::write_svg(&front, &profile));
+            backs.push(svg::write_svg(&back, &profile));
+        } else if split {
+            let (front, back) = split_back(d, i + 1, sheet.margin_mm, valleys);
             svgs.push(svg::write_svg(&front, &profile));
             backs.push(svg::write_svg(&back, &profile));
         } else {
@@ -120,15 +148,30 @@ pub fn make_sheets(req: &SheetsRequest) -> Result<SheetFiles, SheetsError> {
             (profile.clone(), comp.clone())
         } else {
             let print = cat.profile(PRINT_PROFILE)?.clone();
-            let pcomp = compose(&ComposeInput {
-                profile: print.clone(),
-                ..input.clone()
-            })?;
+            let pcomp = compose_with_pockets(
+                &ComposeInput {
+                    profile: print.clone(),
+                    ..input.clone()
+                },
+                pockets,
+            )?;
             (print, pcomp)
+        };
+        // Pocket marks: each sheet is followed by its back page (print double-sided).
+        let pages: Vec<Drawing> = if pcomp.drawings.iter().any(has_marks) {
+            let mut v = Vec::new();
+            for (i, d) in pcomp.drawings.iter().enumerate() {
+                let (front, back) = print_back(d, i + 1, sheet.margin_mm);
+                v.push(front);
+                v.push(back);
+            }
+            v
+        } else {
+            pcomp.drawings.clone()
         };
         let colours = |op: Operation| hex_rgb(print.colour(op));
         Some(pdf::write_pdf_with(
-            &pcomp.drawings,
+            &pages,
             &pdf::PdfOptions {
                 colours: &colours,
                 stroke_mm: print.stroke_mm,
@@ -244,10 +287,92 @@ fn place_steps(d: &mut Drawing, lines: &[String], margin_mm: f64) {
 /// operator checks the placement with the laser's pointer before etching, scoring and cutting
 /// (outer cuts last, so no part comes loose before the end). Both sheets say so in a note.
 pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, Drawing) {
+    split_back(d, number, margin_mm, true)
+}
+
+/// The layers that go on the back of a sheet: pocket marks always, valley folds with
+/// `valleys`.
+fn on_back(op: Operation, valleys: bool) -> bool {
+    op == Operation::PocketMark || (valleys && op == Operation::FoldValley)
+}
+
+/// The mirrored copy (x -> width - x) of the items of `d` on the back layers: upright texts
+/// stay upright (their anchor moves, the glyphs are not mirrored: the back is read as is).
+fn mirrored_back(d: &Drawing, valleys: bool) -> (Vec<PathItem>, Vec<TextItem>) {
+    let mirror = |p: DVec2| DVec2::new(d.width_mm - p.x, p.y);
+    let paths = d
+        .paths
+        .iter()
+        .filter(|p| on_back(p.op, valleys))
+        .map(|p| {
+            let mut q = p.clone();
+            for pt in &mut q.points {
+                *pt = mirror(*pt);
+            }
+            q
+        })
+        .collect();
+    let texts = d
+        .texts
+        .iter()
+        .filter(|t| on_back(t.op, valleys))
+        .map(|t| {
+            let mut u = t.clone();
+            u.pos = mirror(t.pos);
+            u.rotate_deg = -t.rotate_deg;
+            u
+        })
+        .collect();
+    (paths, texts)
+}
+
+/// A printed sheet with pocket marks split into its front and the back page, mirrored left
+/// to right, to print on the reverse of the sheet (double-sided, turning about the sheet's
+/// vertical edge: "flip on long edge" for portrait pages, "short edge" for landscape). Both
+/// pages say so in a note. Duplex printers register front and back within about 1-2 mm.
+pub fn print_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, Drawing) {
+    let edge = if d.height_mm >= d.width_mm {
+        "long"
+    } else {
+        "short"
+    };
+    let mut front = d.clone();
+    front.paths.retain(|p| !on_back(p.op, false));
+    front.texts.retain(|t| !on_back(t.op, false));
+    let mut back = d.clone();
+    back.title = format!("{} (back of sheet {number})", d.title);
+    (back.paths, back.texts) = mirrored_back(d, false);
+    if !back.paths.is_empty() || !back.texts.is_empty() {
+        place_steps(
+            &mut front,
+            &[format!(
+                "Magnet pocket marks are on the next page: print it on the back of this sheet                  (double-sided, flip on {edge} edge)."
+            )],
+            margin_mm,
+        );
+    }
+    place_steps(
+        &mut back,
+        &[
+            format!(
+                "BACK of sheet {number}: print on the reverse of sheet {number} (double-sided,                  flip on {edge} edge)."
+            ),
+            "The circles mark the magnet pockets on the inside of the tiles: glue each magnet              on its circle, the pole printed in it against the card."
+                .to_string(),
+        ],
+        margin_mm,
+    );
+    (front, back)
+}
+
+/// Splits a laser sheet into its front and its mirrored back: the pocket marks, and the valley
+/// folds with `valleys` (see [`valleys_to_back`] for the order of work).
+pub fn split_back(d: &Drawing, number: usize, margin_mm: f64, valleys: bool) -> (Drawing, Drawing) {
     let marks = registration_marks(d.width_mm, d.height_mm, margin_mm);
     let mirror = |p: DVec2| DVec2::new(d.width_mm - p.x, p.y);
     let mut front = d.clone();
-    front.paths.retain(|p| p.op != Operation::FoldValley);
+    front.paths.retain(|p| !on_back(p.op, valleys));
+    front.texts.retain(|t| !on_back(t.op, valleys));
     for &m in &marks {
         front
             .paths
@@ -285,19 +410,9 @@ pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, 
     place_steps(&mut front, &front_steps, margin_mm);
     let mut back = d.clone();
     back.title = format!("{} (back of sheet {number})", d.title);
-    back.texts.clear();
-    back.paths = d
-        .paths
-        .iter()
-        .filter(|p| p.op == Operation::FoldValley)
-        .map(|p| {
-            let mut q = p.clone();
-            for pt in &mut q.points {
-                *pt = mirror(*pt);
-            }
-            q
-        })
-        .collect();
+    let has_valleys = valleys && d.paths.iter().any(|p| p.op == Operation::FoldValley);
+    let has_pockets = has_marks(d);
+    (back.paths, back.texts) = mirrored_back(d, valleys);
     for &m in &marks {
         back.paths
             .push(circle(Operation::InnerCut, mirror(m), REGISTRATION_HOLE_MM));
@@ -307,10 +422,19 @@ pub fn valleys_to_back(d: &Drawing, number: usize, margin_mm: f64) -> (Drawing, 
         format!(
             "STEP 1 of 2, BACK of sheet {number}: run this file FIRST on the uncut sheet, its corner at the origin."
         ),
-        if marks.is_empty() {
-            "It scores the valley folds (from the back).".to_string()
-        } else {
-            "It cuts 3 registration holes in the margin and scores the valley folds.".to_string()
+        {
+            let what = match (has_valleys, has_pockets) {
+                (true, true) => {
+                    "scores the valley folds and etches the magnet pocket marks (inside of the                      tiles)"
+                }
+                (false, true) => "etches the magnet pocket marks (inside of the tiles)",
+                _ => "scores the valley folds",
+            };
+            if marks.is_empty() {
+                format!("It {what}, from the back.")
+            } else {
+                format!("It cuts 3 registration holes in the margin and {what}.")
+            }
         },
         format!(
             "Then turn the sheet over left to right (top stays top), same corner, and run {front_name}."

@@ -130,6 +130,10 @@ pub struct LayerColours {
     /// Glue-tab hinges; a profile without it scores them with the mountain folds.
     #[serde(default)]
     pub tab_hinge: Option<String>,
+    /// Magnet pocket marks; a profile without it etches them with the etch colour (they are
+    /// on the back sheet, a job of their own).
+    #[serde(default)]
+    pub pocket_mark: Option<String>,
 }
 
 /// A named mapping of layers to colours, and how lines are drawn.
@@ -169,6 +173,7 @@ impl ColourProfile {
             Operation::Annotation => &c.annotation,
             Operation::TabFill => &c.tab_fill,
             Operation::TabHinge => c.tab_hinge.as_deref().unwrap_or(&c.fold_mountain),
+            Operation::PocketMark => c.pocket_mark.as_deref().unwrap_or(&c.etch),
         }
     }
 }

@@ -100,6 +100,8 @@ pub fn layer_order(print: bool) -> Vec<Operation> {
 fn purpose(op: Operation, print: bool) -> &'static str {
     match (op, print) {
         (Operation::Etch, false) => "engrave labels and edge-match numbers",
+        (Operation::PocketMark, false) => "etch magnet pocket marks (inside face: back sheet)",
+        (Operation::PocketMark, true) => "magnet pocket marks (inside face: back page)",
         (Operation::FoldMountain, false) => "mountain folds (perforate / score)",
         (Operation::FoldValley, false) => "valley folds (perforate / score, long-short dashes)",
         (Operation::TabHinge, false) => "glue-tab hinges (perforate / score)",

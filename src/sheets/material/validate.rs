@@ -207,6 +207,7 @@ pub(super) fn validate_profile(p: &ColourProfile, file: &str) -> Result<(), Mate
     }
     for op in [
         Operation::Etch,
+        Operation::PocketMark,
         Operation::FoldMountain,
         Operation::FoldValley,
         Operation::TabHinge,
