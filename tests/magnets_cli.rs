@@ -156,3 +156,138 @@ fn build_with_weave_writes_magnets_json() {
         std::fs::remove_file(job).unwrap();
     }
 }
+
+/// One line on stderr, exit 2, and the output folder never created.
+fn refused(o: &Output, out: &Path, want: &[&str]) -> String {
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    for w in want {
+        assert!(err.contains(w), "{w:?} not in {err}");
+    }
+    assert!(!out.exists(), "{} was written: {err}", out.display());
+    assert!(o.stdout.is_empty());
+    err
+}
+
+#[test]
+fn bad_input_of_full_kit_jobs_is_refused_before_anything_is_written() {
+    // Full kit jobs (nets, sheets, PDFs on): the magnets are checked before anything else is
+    // made, so the folder is never created.
+    let base = "[tile]\na = 0.8\nb = 0.5\nsize_mm = 40.0\n[weave]\npattern = \"plain\"\n";
+    let cases: [(&str, &[&str]); 4] = [
+        (
+            "cells = \"4x4\"\n[magnets]\ndiameter_mm = 40\n",
+            &["magnets 40 x 2 mm", "largest diameter that fits"],
+        ),
+        (
+            "cells = \"4x4\"\n[magnets]\nmargin_mm = -1\n",
+            &["magnets.margin_mm = -1", "allowed 0 <= margin <= 50 mm"],
+        ),
+        (
+            "cells = \"1x1\"\n",
+            &[
+                "1x1 cells has no contact",
+                "allowed: at least 2 cells along a thread",
+            ],
+        ),
+        (
+            "cells = \"4x4\"\n[magnets]\nheight_mm = 0\n",
+            &["magnets.height_mm = 0", "allowed 0 < height <= 50 mm"],
+        ),
+    ];
+    for (k, (extra, want)) in cases.iter().enumerate() {
+        let job = tmp(&format!("kit-{k}.toml"));
+        std::fs::write(&job, format!("{base}{extra}")).unwrap();
+        let d = tmp(&format!("kit-{k}"));
+        let o = wf(&["build", job.to_str().unwrap(), "-o", d.to_str().unwrap()]);
+        refused(&o, &d, want);
+        std::fs::remove_file(job).unwrap();
+    }
+}
+
+#[test]
+fn the_largest_diameter_named_fits_and_a_larger_one_does_not() {
+    let d = tmp("largest");
+    let o = wf(&[
+        "weave",
+        "--pattern",
+        "twill-2/1",
+        "--cells",
+        "3x3",
+        "--magnet-diameter",
+        "30",
+        "-o",
+        d.to_str().unwrap(),
+    ]);
+    let err = refused(&o, &d, &["magnets 30 x 2 mm", "largest diameter that fits"]);
+    let largest: f64 = err
+        .trim_end()
+        .trim_end_matches(" mm")
+        .rsplit(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(largest > 6.0 && largest < 30.0, "{largest}");
+    for (dia, ok) in [(largest, true), (largest + 0.2, false)] {
+        let d = tmp("largest-try");
+        let s = format!("{dia}");
+        let o = wf(&[
+            "weave",
+            "--pattern",
+            "twill-2/1",
+            "--cells",
+            "3x3",
+            "--magnet-diameter",
+            &s,
+            "-o",
+            d.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.success(),
+            ok,
+            "{dia}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn an_unknown_render_view_is_refused_and_writes_nothing() {
+    let w = tmp("render-src");
+    let o = wf(&[
+        "weave",
+        "--pattern",
+        "plain",
+        "--cells",
+        "2x2",
+        "-o",
+        w.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let placements = w.join("placements.json");
+    for (view, want) in [
+        ("diagonal", "view = diagonal"),
+        ("0,0,0", "view = 0,0,0"),
+        ("1,nan,0", "view = 1,nan,0"),
+    ] {
+        let d = tmp("render-out");
+        let out = d.join("x.png");
+        let o = wf(&[
+            "render",
+            placements.to_str().unwrap(),
+            "--view",
+            view,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        refused(
+            &o,
+            &d,
+            &[want, "allowed iso, top, front, side or a direction x,y,z"],
+        );
+    }
+    std::fs::remove_dir_all(w).unwrap();
+}
