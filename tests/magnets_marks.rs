@@ -171,7 +171,7 @@ fn marks_stay_inside_their_face_clear_of_folds_and_numbers() {
     let c = twill(50.0);
     let comp = compose_with_pockets(
         &input(&c, 2, "cardstock-300gsm", "boxes"),
-        &[c.marks.clone()],
+        std::slice::from_ref(&c.marks),
     )
     .unwrap();
     assert_eq!((comp.report.pocket_marks, comp.report.pocket_holes), (8, 0));
@@ -238,7 +238,7 @@ fn greyboard_2mm_cuts_compensated_holes_before_the_outer_cut() {
     let inp = input(&c, 2, "greyboard-2mm", "boxes");
     assert_eq!(inp.material.thickness_mm, 2.0);
     let kerf = inp.material.kerf_mm;
-    let comp = compose_with_pockets(&inp, &[c.marks.clone()]).unwrap();
+    let comp = compose_with_pockets(&inp, std::slice::from_ref(&c.marks)).unwrap();
     assert_eq!((comp.report.pocket_marks, comp.report.pocket_holes), (0, 8));
     // The beam path: the magnet's radius less half the kerf, so the hole is 6 mm across.
     let rc = 3.0 - 0.5 * kerf;
@@ -290,8 +290,11 @@ fn greyboard_2mm_cuts_compensated_holes_before_the_outer_cut() {
     }
     assert_eq!(seen, 8);
     // 1 mm board is marked, not holed.
-    let one =
-        compose_with_pockets(&input(&c, 1, "greyboard-1mm", "boxes"), &[c.marks.clone()]).unwrap();
+    let one = compose_with_pockets(
+        &input(&c, 1, "greyboard-1mm", "boxes"),
+        std::slice::from_ref(&c.marks),
+    )
+    .unwrap();
     assert_eq!((one.report.pocket_marks, one.report.pocket_holes), (4, 0));
 }
 
@@ -300,7 +303,7 @@ fn marks_go_to_the_mirrored_back() {
     let c = twill(50.0);
     let comp = compose_with_pockets(
         &input(&c, 1, "cardstock-300gsm", "boxes"),
-        &[c.marks.clone()],
+        std::slice::from_ref(&c.marks),
     )
     .unwrap();
     let d = &comp.drawings[0];
@@ -351,7 +354,7 @@ fn sheets_of_a_magnet_kit_have_backs_in_svg_and_pdf() {
         valleys_from_back: false,
         options: ComposeOptions::default(),
     };
-    let f = make_sheets_with_pockets(&req, &[c.marks.clone()]).unwrap();
+    let f = make_sheets_with_pockets(&req, std::slice::from_ref(&c.marks)).unwrap();
     assert_eq!(f.backs.len(), f.svgs.len());
     assert!(!f.svgs[0].contains("id=\"pocket-mark\""));
     assert!(f.backs[0].contains("id=\"pocket-mark\""));

@@ -24,7 +24,7 @@ fn colours(op: Operation) -> [u8; 3] {
         Operation::FoldMountain | Operation::TabHinge => [200, 0, 0],
         Operation::FoldValley => [0, 0, 200],
         Operation::TabFill => [225, 225, 225],
-        Operation::Etch => [0, 120, 0],
+        Operation::Etch | Operation::PocketMark => [0, 120, 0],
         Operation::Annotation => [90, 90, 90],
     }
 }
