@@ -368,3 +368,73 @@ fn sheets_of_a_magnet_kit_have_backs_in_svg_and_pdf() {
     let pdf = lopdf::Document::load_mem(g.pdf.as_ref().unwrap()).unwrap();
     assert_eq!(pdf.get_pages().len(), g.report.sheets);
 }
+
+#[test]
+fn every_pocket_of_every_sample_layout_is_marked_inside_a_face() {
+    use wovenfold::sheets::compose::marks::layout_marks;
+    let req = |pattern: &str, layout: &str, cells: &str| WeaveRequest {
+        pattern: pattern.into(),
+        layout: layout.into(),
+        cells: cells.into(),
+        ..WeaveRequest::default()
+    };
+    let cases = [
+        req("plain", "planar", "4x4"),
+        req("twill-2/1", "planar", "6x3"),
+        req("satin-5", "planar", "5x5"),
+        WeaveRequest {
+            thickness_mm: Some(40.0),
+            ..req("plain", "cylinder", "2x8")
+        },
+        WeaveRequest {
+            radius_mm: Some(60.0),
+            thickness_mm: Some(30.0),
+            ..req("twill-2/1", "cylinder", "2x9")
+        },
+        WeaveRequest {
+            surface: Some("dome".into()),
+            amplitude_mm: Some(30.0),
+            thickness_mm: Some(30.0),
+            ..req("plain", "height-field", "4x4")
+        },
+    ];
+    let tile = Tile::new(&TileParams::unit(0.8, 0.5).unwrap()).unwrap();
+    for r in cases {
+        let spec = WeaveSpec::from_request(&r, "", 40.0, &|_| Err(String::new())).unwrap();
+        let w = build(&spec, &tile, &NoProgress).unwrap();
+        let p = plan(&w, &MagnetSpec::default()).unwrap();
+        let mut total = 0;
+        for (k, t) in w.types.iter().enumerate() {
+            let u = wovenfold::unfold::unfold(&t.mesh, &Default::default()).unwrap();
+            let mine: Vec<_> = p
+                .pockets
+                .iter()
+                .filter(|x| x.type_index == k)
+                .cloned()
+                .collect();
+            let marks = pocket_marks(&u.net, &u.mesh, &mine, 3.0);
+            assert_eq!(marks.len(), mine.len(), "{} type {}", r.cells, t.label);
+            for holes in [false, true] {
+                for l in layout_marks(&u.net, &marks, holes) {
+                    let face = u.net.pieces[l.mark.piece]
+                        .faces
+                        .iter()
+                        .find(|f| f.face == l.mark.face)
+                        .unwrap();
+                    for (c, rad) in l.discs() {
+                        assert!(
+                            disc_inside(&face.polygon, c, rad, MARK_CLEAR_MM - 1e-9),
+                            "{} {} type {}: {c} r {rad} (holes {holes})",
+                            r.layout,
+                            r.cells,
+                            t.label
+                        );
+                    }
+                }
+            }
+            total += marks.len();
+        }
+        assert_eq!(total, p.pockets.len());
+        assert!(total >= 4);
+    }
+}

@@ -461,6 +461,9 @@ pub fn report_json(files: &SheetFiles) -> serde_json::Value {
         "kerf_mm": r.kerf_mm,
         "folds_without_dashes": r.folds_without_dashes,
         "slits": r.slits,
+        "pocket_marks": r.pocket_marks,
+        "pocket_holes": r.pocket_holes,
+        "backs": files.backs.len(),
         "notes": r.notes,
     })
 }
