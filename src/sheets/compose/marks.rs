@@ -82,8 +82,7 @@ pub struct MarkLayout {
 }
 
 impl MarkLayout {
-    /// The letter's glyph box (net coordinates, axis-aligned in the net: a bound for any
-    /// upright placement is [`MarkLayout::bounds`]).
+    /// Half the letter's glyph box (half its advance, half its cap height; mm).
     pub fn letter_half(&self) -> DVec2 {
         DVec2::new(
             0.5 * TEXT_ADVANCE_EM * self.letter_mm,
