@@ -68,10 +68,12 @@ fn sweep_samples(names: &[&str]) {
             "{name}: only {} lines swept",
             rep.lines
         );
+        assert_eq!(rep.degenerate, 0, "{name}: lines left untested");
         eprintln!(
-            "{name}: {} moves, {} lines swept, deepest overlap {:.2e} mm",
+            "{name}: {} moves, {} lines swept ({} moved off an edge), deepest overlap {:.2e} mm",
             w.tiles.len(),
             rep.lines,
+            rep.retried,
             rep.max_depth_mm
         );
     }
@@ -87,17 +89,43 @@ fn sweep_slab_and_height_field_orders_pass_through_no_placed_tile() {
     ]);
 }
 
-/// Known failure, kept visible: on the cylinders the over tile moved straight in along its
-/// cell's radial direction passes up to 0.88 mm into the under tile of its cell (2 x 8 plain
-/// sample; the hexahedral mapping bends the interface away from a graph along that direction,
-/// and no other tested direction did better). The order is still produced; the straight-motion
-/// proof is missing for cylinders.
+/// Cylinders: every tile pushed straight in along its cell's radial direction. (An ignored
+/// test once reported the over tiles passing 0.88 mm into their cell's under tile: a false
+/// collision of the sweep's fan triangulation of non-convex wall faces, see docs/assembly.md.)
 #[test]
-#[ignore = "cylinder sliding direction not proven: over tiles interfere up to 0.88 mm"]
 fn sweep_cylinder_orders_pass_through_no_placed_tile() {
     sweep_samples(&["cylinder-plain.toml", "cylinder-twill.toml"]);
 }
 
+/// The cause of that false collision, kept as a regression: the over tiles of the plain
+/// cylinder have wall faces that are not star-shaped from their first vertex (their fan
+/// covers part of the plane twice, once each way), so a plain hit count would see a sliver.
+#[test]
+fn cylinder_tiles_have_faces_a_fan_from_the_first_vertex_double_covers() {
+    let w = sample("cylinder-plain.toml");
+    let mut folded = 0;
+    for t in &w.tiles {
+        let m = &t.mesh;
+        for f in &m.faces {
+            let mut n = glam::DVec3::ZERO;
+            for (i, &v) in f.iter().enumerate() {
+                n += m.positions[v].cross(m.positions[f[(i + 1) % f.len()]]);
+            }
+            let a = m.positions[f[0]];
+            let mixed = (1..f.len() - 1).any(|k| {
+                (m.positions[f[k]] - a)
+                    .cross(m.positions[f[k + 1]] - a)
+                    .dot(n)
+                    < 0.0
+            });
+            folded += usize::from(mixed);
+        }
+    }
+    assert!(folded > 0, "no face that a plain fan count would get wrong");
+}
+
+/// The sweep is not fooled by a face whose fan double-covers: a collision that exists is
+/// still found (over tiles first, on the cylinder whose faces are non-convex).
 #[test]
 fn sweep_catches_over_tiles_placed_first() {
     for name in [

@@ -2,7 +2,7 @@
 //! materials and the print-scale check.
 
 use super::Kit;
-use super::page::{BODY_MM, Doc, GREY, SMALL_MM};
+use super::page::{BODY_MM, Doc, GREY, SMALL_MM, bold, swatch};
 use crate::render::canvas::{Anchor, Canvas, Pen};
 use crate::render::load::weave_scene;
 use crate::render::paint::{MESH_RGB, Paint, WARP_RGB, WEFT_RGB};
@@ -39,14 +39,7 @@ pub fn ranges(v: &[usize]) -> String {
 pub fn scale_check(c: &mut Canvas, at: DVec2) -> f64 {
     let pen = Pen::solid([0.0; 3], 0.25);
     let y = at.y + 4.0;
-    c.styled_text(
-        at,
-        BODY_MM,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "Print-scale check",
-    );
+    bold(c, at, BODY_MM, "Print-scale check");
     // The bar with a tick every 10 mm.
     c.line(
         vec![
@@ -100,16 +93,27 @@ fn picture(c: &mut Canvas, kit: &Kit, rect: [f64; 4]) {
     r.draw(c, &frame, &|i| Some(scene.objects[i].paint));
 }
 
+/// Magnets per tile in words: "4" when every type has as many, "2 to 4" otherwise.
+fn per_tile(m: &super::MagnetInfo, w: Option<&crate::weave::Weave>) -> String {
+    let Some(w) = w else {
+        return m.count.to_string();
+    };
+    let per: Vec<usize> = (0..w.types.len())
+        .map(|t| m.pockets.iter().filter(|p| p.type_index == t).count())
+        .collect();
+    let lo = per.iter().copied().min().unwrap_or(0);
+    let hi = per.iter().copied().max().unwrap_or(0);
+    if lo == hi {
+        lo.to_string()
+    } else {
+        format!("{lo} to {hi}")
+    }
+}
+
 /// Adds the cover page (`contents`: section name, first and last page).
 pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     let heading = match kit.weave {
-        Some(w) => format!(
-            "Assembly instructions: {} {} weave, {} x {} cells",
-            w.spec.layout.name(),
-            w.spec.pattern.spec,
-            w.spec.cols,
-            w.spec.rows
-        ),
+        Some(w) => format!("Assembly instructions: {}", super::layout_name(w)),
         None => "Folding guide: one woven tile".to_string(),
     };
     let left = doc.left();
@@ -124,12 +128,7 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
             (WARP_RGB, "warp tiles (run along y)"),
             (WEFT_RGB, "weft tiles (run along x)"),
         ] {
-            c.rect(
-                [x, y - 2.6, 4.0, 3.0],
-                Some(rgb),
-                Some(Pen::solid([0.1; 3], 0.15)),
-            );
-            c.text(DVec2::new(x + 5.5, y), SMALL_MM, Anchor::Start, name);
+            swatch(c, DVec2::new(x, y), [4.0, 3.0], rgb, name);
             x += 55.0;
         }
         y += 6.0;
@@ -137,27 +136,13 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     // Parameters and contents side by side.
     let col2 = left + width * 0.55;
     let top = y;
-    c.styled_text(
-        DVec2::new(left, y),
-        BODY_MM,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "Job",
-    );
+    bold(c, DVec2::new(left, y), BODY_MM, "Job");
     y += BODY_MM * 1.5;
     for line in std::iter::once(&kit.job).chain(kit.params_lines.iter()) {
         y = c.paragraph(DVec2::new(left, y), SMALL_MM, width * 0.52, line);
     }
     let mut y2 = top;
-    c.styled_text(
-        DVec2::new(col2, y2),
-        BODY_MM,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "Contents",
-    );
+    bold(c, DVec2::new(col2, y2), BODY_MM, "Contents");
     y2 += BODY_MM * 1.5;
     for (name, a, b) in contents {
         let pages = if a == b {
@@ -171,14 +156,7 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     }
     y = y.max(y2) + 4.0;
     // Bill of materials.
-    c.styled_text(
-        DVec2::new(left, y),
-        BODY_MM,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "Bill of materials",
-    );
+    bold(c, DVec2::new(left, y), BODY_MM, "Bill of materials");
     y += BODY_MM * 1.6;
     let cols = [left, left + 22.0, left + 42.0, left + 92.0];
     for (x, h) in cols.iter().zip([
@@ -218,15 +196,20 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
         y += SMALL_MM * 1.5;
         seams += t.count * t.net.cuts.iter().filter(|k| k.label > 0).count() / 2;
     }
-    let magnets = match &kit.magnets {
-        Some(m) => format!(
-            "{} neodymium disc magnets {} x {} mm (diameter x height)",
-            m.count, m.diameter_mm, m.height_mm
+    let magnets = match (&kit.magnets, kit.weave) {
+        (Some(m), _) => format!(
+            "magnets: {} neodymium disc magnets {} x {} mm (diameter x height), {} per tile \
+             (pockets: see the magnet page); glue them with a drop of two-part epoxy or \
+             gel superglue each",
+            m.count,
+            m.diameter_mm,
+            m.height_mm,
+            per_tile(m, kit.weave)
         ),
-        None if kit.weave.is_some() => {
-            "magnets: not computed for this kit (see the magnet page)".to_string()
-        }
-        None => "magnets: none".to_string(),
+        (None, Some(_)) => "magnets: none; this kit was made without magnets (magnets = false \
+             or --no-magnets): the tiles hold by their interlocking shape alone"
+            .to_string(),
+        (None, None) => "magnets: none".to_string(),
     };
     for line in [
         magnets,

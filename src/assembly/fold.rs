@@ -2,7 +2,7 @@
 //! and valley folds, tabs) beside the folded tile seen from two sides with the same seam
 //! numbers on its edges, and the fold order in words.
 
-use super::page::{BODY_MM, Doc, GREY, SMALL_MM};
+use super::page::{BODY_MM, Doc, GREY, SMALL_MM, bold, swatch};
 use super::{Kit, KitType};
 use crate::net::{FoldKind, Net};
 use crate::render::canvas::{Anchor, Canvas, Pen};
@@ -224,17 +224,7 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         x += width / 2.0;
     }
     y += 5.0;
-    c.rect(
-        [left, y - 2.6, 6.0, 3.2],
-        Some(TAB_RGB),
-        Some(Pen::solid([0.0; 3], 0.3)),
-    );
-    c.text(
-        DVec2::new(left + 8.0, y),
-        SMALL_MM,
-        Anchor::Start,
-        "glue tab",
-    );
+    swatch(c, DVec2::new(left, y), [6.0, 3.2], TAB_RGB, "glue tab");
     c.styled_text(
         DVec2::new(left + width / 2.0 + 4.5, y),
         SMALL_MM,
@@ -295,7 +285,7 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         format!(
             "Seam {} closes the tile: glue it last and hold it for a minute from outside.{}",
             seam_text(last),
-            if kit.weave.is_some() {
+            if kit.magnets.is_some() {
                 " Glue the magnets into their pockets before closing (see the magnet page)."
             } else {
                 ""
@@ -308,24 +298,10 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
              mix the two piles."
         ));
     }
-    c.styled_text(
-        DVec2::new(left, y),
-        BODY_MM,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "Fold order",
-    );
+    bold(c, DVec2::new(left, y), BODY_MM, "Fold order");
     y += BODY_MM * 1.6;
     for (i, s) in steps.iter().enumerate() {
-        c.styled_text(
-            DVec2::new(left, y),
-            BODY_MM * 0.9,
-            Anchor::Start,
-            true,
-            [0.0; 3],
-            &format!("{}.", i + 1),
-        );
+        bold(c, DVec2::new(left, y), BODY_MM * 0.9, &format!("{}.", i + 1));
         y = c.paragraph(DVec2::new(left + 6.0, y), BODY_MM * 0.9, width - 6.0, s) + 1.0;
     }
     y += 2.0;

@@ -3,7 +3,7 @@
 //! numbers, and per tile its type and how it is turned (an orientation glyph).
 
 use super::Kit;
-use super::page::{BODY_MM, Doc, SMALL_MM};
+use super::page::{BODY_MM, Doc, SMALL_MM, bold, swatch};
 use crate::render::canvas::{Anchor, Canvas, Pen};
 use crate::render::paint::{WARP_RGB, WEFT_RGB, lighten};
 use crate::render::shapes::arrow_head;
@@ -138,37 +138,22 @@ pub fn map_page(doc: &mut Doc, _kit: &Kit, w: &Weave) {
          weft each; row 0 is the row nearest you."
     };
     y = c.paragraph(DVec2::new(left, y), SMALL_MM, width, axes) + 2.0;
-    c.rect(
-        [left, y - 3.0, 5.0, 4.0],
-        Some(lighten(WARP_RGB, 0.55)),
-        Some(Pen::solid([0.3; 3], 0.2)),
-    );
-    c.text(
-        DVec2::new(left + 7.0, y),
-        SMALL_MM,
-        Anchor::Start,
+    swatch(
+        c,
+        DVec2::new(left, y),
+        [5.0, 4.0],
+        lighten(WARP_RGB, 0.55),
         "warp over (its tile on top)",
     );
-    c.rect(
-        [left + 70.0, y - 3.0, 5.0, 4.0],
-        Some(lighten(WEFT_RGB, 0.55)),
-        Some(Pen::solid([0.3; 3], 0.2)),
-    );
-    c.text(
-        DVec2::new(left + 77.0, y),
-        SMALL_MM,
-        Anchor::Start,
+    swatch(
+        c,
+        DVec2::new(left + 70.0, y),
+        [5.0, 4.0],
+        lighten(WEFT_RGB, 0.55),
         "weft over (its tile on top)",
     );
     y += 6.0;
-    c.styled_text(
-        DVec2::new(left, y),
-        BODY_MM * 0.9,
-        Anchor::Start,
-        true,
-        [0.0; 3],
-        "In each cell",
-    );
+    bold(c, DVec2::new(left, y), BODY_MM * 0.9, "In each cell");
     y += 5.0;
     let text = if cyl {
         "Upper line, bold: the type of the tile that lies outside (over); lower line: the tile \

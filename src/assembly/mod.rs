@@ -12,12 +12,16 @@
 //!   numbers, type and orientation glyph per tile);
 //! - [`steps`]: the assembly row by row (ring by ring on a cylinder), what is built in grey,
 //!   the new tiles in colour with their sliding direction, how each is turned, parts counts;
+//! - [`guide`]: the magnet guide (pockets drawn on each folded type with the pole that faces
+//!   out, as marked on the nets; the pole check with a test magnet; safety);
+//! - [`order`]: the buildable order and its sweep check;
 //! - [`page`]: paper, margins, headings, footers (job, parameters, page i / n).
 //!
 //! Without a weave (a one-tile job) the document is the folding guide: cover and folding.
 
 pub mod cover;
 pub mod fold;
+pub mod guide;
 pub mod map;
 pub mod order;
 pub mod page;
@@ -28,6 +32,7 @@ use crate::mesh::Mesh;
 use crate::net::Net;
 use crate::render::Canvas;
 use crate::weave::Weave;
+use glam::DVec3;
 pub use page::{A4, LETTER, Paper};
 
 /// One tile type of the kit.
@@ -48,15 +53,57 @@ pub struct KitType<'a> {
     pub mirror_of: Option<String>,
 }
 
-/// Magnets of the kit, as far as they are known.
+/// One magnet pocket of a tile type, in the type's frame (the mesh of `Weave::types`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct KitPocket {
+    /// Index into `Weave::types`.
+    pub type_index: usize,
+    /// Centre of the pocket's circle on the tile face (mm, type frame).
+    pub centre: DVec3,
+    /// Outward normal of the face.
+    pub normal: DVec3,
+    /// True when the magnet's N pole faces out of the tile.
+    pub north_out: bool,
+}
+
+/// The magnets of the kit, from the same plan `magnets.json` is written from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MagnetInfo {
     /// Disc diameter (mm).
     pub diameter_mm: f64,
     /// Disc height (mm).
     pub height_mm: f64,
-    /// Magnets in the whole object.
+    /// Magnets in the whole object (the length of `magnets.json`'s list).
     pub count: usize,
+    /// Touching magnet pairs (`magnets.json`'s `contacts`).
+    pub contacts: usize,
+    /// Depth of the magnet's outer face behind the tile face (mm).
+    pub recess_mm: f64,
+    /// Every pocket of every type.
+    pub pockets: Vec<KitPocket>,
+}
+
+impl MagnetInfo {
+    /// The kit's magnets from a proven plan.
+    pub fn from_plan(p: &crate::magnets::MagnetPlan) -> Self {
+        Self {
+            diameter_mm: p.spec.diameter_mm,
+            height_mm: p.spec.height_mm,
+            count: p.magnets.len(),
+            contacts: p.touching_pairs(),
+            recess_mm: p.spec.recess_mm,
+            pockets: p
+                .pockets
+                .iter()
+                .map(|k| KitPocket {
+                    type_index: k.type_index,
+                    centre: k.centre,
+                    normal: k.normal,
+                    north_out: k.north_out,
+                })
+                .collect(),
+        }
+    }
 }
 
 /// Everything the instructions are made from.
@@ -76,20 +123,26 @@ pub struct Kit<'a> {
     pub weave: Option<&'a Weave>,
     /// The tile types.
     pub types: Vec<KitType<'a>>,
-    /// Magnets, when computed.
+    /// The magnets; `None` for a kit made without them (`magnets = false`, `--no-magnets`)
+    /// or without a weave.
     pub magnets: Option<MagnetInfo>,
+}
+
+/// "planar plain weave, 4 x 4 cells": the layout, pattern and grid of a weave.
+pub fn layout_name(w: &Weave) -> String {
+    format!(
+        "{} {} weave, {} x {} cells",
+        w.spec.layout.name(),
+        w.spec.pattern.spec,
+        w.spec.cols,
+        w.spec.rows
+    )
 }
 
 /// The pages of the instructions.
 pub fn pages(kit: &Kit) -> Vec<Canvas> {
     let title = match kit.weave {
-        Some(w) => format!(
-            "wovenfold assembly: {} {} {} x {}",
-            w.spec.layout.name(),
-            w.spec.pattern.spec,
-            w.spec.cols,
-            w.spec.rows
-        ),
+        Some(w) => format!("wovenfold assembly: {}", layout_name(w)),
         None => "wovenfold folding guide".to_string(),
     };
     let mut doc = page::Doc::new(kit.paper, &title, &kit.job, &kit.params);
@@ -113,7 +166,7 @@ pub fn pages(kit: &Kit) -> Vec<Canvas> {
         section(&mut doc, "Assembly, step by step", &|d| {
             steps::step_pages(d, kit, w)
         });
-        section(&mut doc, "Magnets", &|d| steps::magnet_page(d, kit));
+        section(&mut doc, "Magnets", &|d| guide::magnet_pages(d, kit, w));
     }
     let body = std::mem::take(&mut doc.pages);
     cover::cover(&mut doc, kit, &contents);

@@ -12,7 +12,11 @@
 //! steps: its under tiles, then its over tiles.
 //!
 //! [`sweep_check`] tests an order independently of that argument, by sweeping the moving tile
-//! against the tiles already placed.
+//! against the tiles already placed. Its line/solid crossings count every face once with its
+//! winding (a fan of a non-convex face covers some of the plane twice with opposite senses,
+//! which a plain hit count mistakes for a sliver of solid: that was the 0.88 mm "collision"
+//! once reported on cylinders, see docs/assembly.md), and lines that pass within
+//! [`EDGE_BARY`] of a triangle edge are moved aside and cast again.
 
 use crate::mesh::Mesh;
 use crate::weave::{LayoutKind, Weave};
@@ -45,10 +49,13 @@ pub struct Step {
     pub group: usize,
     /// Under or over tiles.
     pub layer: Layer,
-    /// "row 3, under tiles: slide down (-z)", in words for the instructions.
+    /// "row 3, under tiles: lower each tile straight down onto its place", for the
+    /// instructions.
     pub label: String,
-    /// The direction in words: "down (-z)" or "towards the axis".
+    /// The direction in words: "straight down" or "straight in towards the axis".
     pub direction: String,
+    /// What the builder does, in one sentence: "lower each tile straight down onto its place".
+    pub motion: String,
     /// The tiles of the step, in order.
     pub moves: Vec<Move>,
 }
@@ -88,6 +95,23 @@ fn bbox(m: &Mesh) -> (DVec3, DVec3) {
     )
 }
 
+/// The direction and the motion in a builder's words: slabs and height fields are built
+/// lying flat, tiles lowered from above; a cylinder is built standing on its axis or held in
+/// the hand, tiles pushed in from outside.
+pub fn motion_words(ring: bool) -> (&'static str, &'static str) {
+    if ring {
+        (
+            "straight in towards the axis",
+            "push each tile straight in towards the axis until it sits in its place",
+        )
+    } else {
+        (
+            "straight down",
+            "lower each tile straight down onto its place, without tilting it",
+        )
+    }
+}
+
 /// The order: rows (rings) in increasing index, in each its under tiles then its over tiles,
 /// cells in increasing column (row) order.
 pub fn order(w: &Weave) -> Order {
@@ -122,24 +146,21 @@ pub fn order(w: &Weave) -> Order {
                     distance_mm: reach,
                 });
             }
-            let direction = if ring {
-                "towards the axis".to_string()
-            } else {
-                "down (-z)".to_string()
-            };
+            let (direction, motion) = motion_words(ring);
             let which = match layer {
                 Layer::Under => "under",
                 Layer::Over => "over",
             };
             let label = format!(
-                "{} {g}, {which} tiles: slide each {direction} into its cell",
+                "{} {g}, {which} tiles: {motion}",
                 if ring { "ring" } else { "row" }
             );
             steps.push(Step {
                 group: g,
                 layer,
                 label,
-                direction,
+                direction: direction.to_string(),
+                motion: motion.to_string(),
                 moves,
             });
         }
@@ -167,10 +188,20 @@ pub struct Collision {
 
 /// Overlap of interiors along a line beyond this (mm) is a collision: far above the layouts'
 /// vertex accuracy (1e-6 mm is also what they promise), far below anything a builder feels.
-/// [`SweepReport::max_depth_mm`] reports the deepest overlap that was let pass (measured on the
-/// slab and height-field samples: 0 and 2e-14 mm). Known: on cylinders the over tile moved
-/// along its cell's radial direction passes up to 0.88 mm into its cell's under tile.
+/// [`SweepReport::max_depth_mm`] reports the deepest overlap that was let pass (measured on
+/// the samples: at most 1.5e-13 mm, rounding of coincident faces).
 pub const SWEEP_TOL_MM: f64 = 1e-6;
+
+/// A line whose hit on a triangle lies within this (barycentric, relative to the triangle) of
+/// the triangle's edge is degenerate: it may be counted on both triangles of the edge or on
+/// neither. It is moved aside and cast again; 1e-9 of a 40 mm face is 4e-8 mm, far inside
+/// the offset of a retry (1e-5 mm, see [`RETRY_OFFSET_MM`]).
+pub const EDGE_BARY: f64 = 1e-9;
+/// Step of the generic offset of a retried line (mm): far below the line spacing and any
+/// feature of the tiles, far above [`EDGE_BARY`] of them.
+pub const RETRY_OFFSET_MM: f64 = 1e-5;
+/// Retries of a degenerate line before it is reported in [`SweepReport::degenerate`].
+const RETRIES: usize = 16;
 
 /// What a sweep that found no collision measured.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -179,13 +210,26 @@ pub struct SweepReport {
     pub lines: usize,
     /// The deepest overlap found below [`SWEEP_TOL_MM`] (mm).
     pub max_depth_mm: f64,
+    /// Lines moved aside because they passed through a triangle edge.
+    pub retried: usize,
+    /// Lines still degenerate after every retry, or crossing a tile an odd number of times
+    /// (an open mesh): not tested, so a sound sweep reports 0.
+    pub degenerate: usize,
 }
 
-/// Parameters (along `d`) where the line `o + s d` crosses the mesh's faces (fan triangles).
-fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
+/// Parameters (along `d`) where the line `o + s d` crosses the mesh's faces, each face counted
+/// once when the line crosses it (its fan triangles' hits summed with their winding, so a
+/// non-convex face's fan, which covers some of the plane twice with opposite senses, counts
+/// right); `None` when the line passes within [`EDGE_BARY`] of a fan triangle's edge.
+fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Option<Vec<f64>> {
     let mut out = Vec::new();
     for f in &m.faces {
         let a = m.positions[f[0]];
+        let mut normal = DVec3::ZERO;
+        for (i, &vi) in f.iter().enumerate() {
+            normal += m.positions[vi].cross(m.positions[f[(i + 1) % f.len()]]);
+        }
+        let (mut winding, mut at) = (0i32, 0.0);
         for k in 1..f.len() - 1 {
             let (b, c) = (m.positions[f[k]], m.positions[f[k + 1]]);
             let (e1, e2) = (b - a, c - a);
@@ -198,13 +242,21 @@ fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
             let u = tv.dot(p) / det;
             let q = tv.cross(e1);
             let v = d.dot(q) / det;
-            if (0.0..=1.0).contains(&u) && v >= 0.0 && u + v <= 1.0 {
-                out.push(e2.dot(q) / det);
+            let w = 1.0 - u - v;
+            if u > -EDGE_BARY && v > -EDGE_BARY && w > -EDGE_BARY {
+                if u.abs() < EDGE_BARY || v.abs() < EDGE_BARY || w.abs() < EDGE_BARY {
+                    return None;
+                }
+                winding += if e1.cross(e2).dot(normal) > 0.0 { 1 } else { -1 };
+                at = e2.dot(q) / det;
             }
+        }
+        if winding != 0 {
+            out.push(at);
         }
     }
     out.sort_by(f64::total_cmp);
-    out
+    Some(out)
 }
 
 /// Checks every move of the order by sweeping: the moving tile travels from `distance_mm`
@@ -212,7 +264,8 @@ fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Vec<f64> {
 /// motion meets the placed tile's interior behind a point of the moving tile's interior (the
 /// moving tile passes through it). Lines: a grid of `spacing_mm` over the overlap of the two
 /// tiles' shadows across the motion, plus a line next to every vertex of both (offset by a
-/// generic 1e-4 mm, so no line runs exactly along an edge).
+/// generic 1e-4 mm, so no line runs exactly along an edge); a line through a triangle edge
+/// is moved aside by a generic multiple of [`RETRY_OFFSET_MM`] and cast again.
 pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<SweepReport, Collision> {
     let mut placed: Vec<usize> = Vec::new();
     let mut report = SweepReport::default();
@@ -259,12 +312,27 @@ pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<SweepRep
                     }
                 }
             }
-            for q in pts {
-                let o = u * q.x + v * q.y;
-                let ca = crossings(a, o, d);
-                let cb = crossings(b, o, d);
+            for q0 in pts {
+                let mut cast = None;
+                for k in 0..=RETRIES {
+                    let q = q0 + DVec2::new(0.7548776662, 0.5698402910) * (k as f64 * RETRY_OFFSET_MM);
+                    let o = u * q.x + v * q.y;
+                    if let (Some(ca), Some(cb)) = (crossings(a, o, d), crossings(b, o, d)) {
+                        cast = Some((q, o, ca, cb));
+                        break;
+                    }
+                    report.retried += 1;
+                }
                 report.lines += 1;
-                if ca.len() < 2 || cb.len() < 2 || ca.len() % 2 == 1 || cb.len() % 2 == 1 {
+                let Some((q, o, ca, cb)) = cast else {
+                    report.degenerate += 1;
+                    continue;
+                };
+                if ca.len() % 2 == 1 || cb.len() % 2 == 1 {
+                    report.degenerate += 1;
+                    continue;
+                }
+                if ca.is_empty() || cb.is_empty() {
                     continue;
                 }
                 let a_max = ca[ca.len() - 1];

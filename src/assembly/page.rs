@@ -157,3 +157,21 @@ impl Doc {
         self.pages
     }
 }
+
+/// A bold black text starting at `at` (the headings of blocks and lists).
+pub fn bold(c: &mut Canvas, at: DVec2, size_mm: f64, text: &str) {
+    c.styled_text(at, size_mm, Anchor::Start, true, [0.0; 3], text);
+}
+
+/// A legend entry: a filled swatch `w` x `h` mm whose bottom-left sits 0.6 mm under the
+/// baseline at `at`, and its text after it; returns the x after the text's start.
+pub fn swatch(c: &mut Canvas, at: DVec2, size: [f64; 2], fill: Rgb, text: &str) -> f64 {
+    c.rect(
+        [at.x, at.y + 0.6 - size[1], size[0], size[1]],
+        Some(fill),
+        Some(Pen::solid([0.2; 3], 0.2)),
+    );
+    let x = at.x + size[0] + 2.0;
+    c.text(DVec2::new(x, at.y), SMALL_MM, Anchor::Start, text);
+    x
+}

@@ -1,83 +1,31 @@
-//! Step-by-step assembly: one step per row of a slab (per ring of a cylinder), two steps to a
-//! page. Each step pictures what is already built in grey and the tiles it adds in their
-//! thread's colour with an arrow along their sliding direction, and lists the parts: how many
-//! of each type, which lie under and which over, how each is turned.
+//! Step-by-step assembly pages, drawn from the computed buildable order ([`super::order`]):
+//! each step is one layer (the tiles that lie under, then those over them) of one row of a
+//! slab or height field, or of one ring of a cylinder; two steps to a page.
 //!
-//! Order and motion: within a cell the tile that lies under (inside, on a cylinder) goes in
-//! before the one over it, and every tile reaches its place by one straight motion along the
-//! direction in which the interface between the two tiles of a cell is a function (tile.md):
-//! straight down (-z) onto a slab, towards the axis on a cylinder. Cells of one row occupy
-//! disjoint columns of space along that direction, so no tile passes through a placed one;
-//! the magnets helper's sweep test (src/assembly/order.rs) checks this by sweeping.
+//! Each step says how the tiles move in a builder's words ("lower each tile straight down onto
+//! its place", "push each tile straight in towards the axis"), pictures what is already built
+//! in grey and the tiles it adds in their thread's colour with an arrow (a lyon path) along
+//! the motion of each, and lists the parts: per type and turn the count, the orientation glyph
+//! of the pattern map with the turn in words ([`super::turn`]), the cells it goes into and the
+//! tiles it attaches to. The parts counts of all steps add up to the tiles of the layout.
 
 use super::Kit;
-use super::page::{BODY_MM, Doc, SMALL_MM};
+use super::map::{draw_glyph, glyph};
+use super::order::{Layer, Order, Step, order};
+use super::page::{BODY_MM, Doc, SMALL_MM, bold};
 use super::turn::describe;
 use crate::render::bsp::Frame;
 use crate::render::canvas::{Anchor, Canvas, Pen};
 use crate::render::load::weave_scene;
 use crate::render::paint::{BUILT_RGB, Paint};
-use crate::render::shapes::arrow_head;
+use crate::render::shapes::{TOLERANCE_MM, arrow_head, flatten};
 use crate::render::{Render, View};
-use crate::weave::{LayoutKind, Placed, Weave};
+use crate::weave::{LayoutKind, Thread, Weave};
 use glam::{DVec2, DVec3};
 use std::collections::BTreeMap;
 
-/// One assembly step: the tiles it adds (indices into `Weave::tiles`), under ones first.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Step {
-    /// "row 3" or "ring 2 (column 2)".
-    pub name: String,
-    /// Tiles added, in order.
-    pub tiles: Vec<usize>,
-}
-
-/// The steps of a weave: rows of a slab or height field, rings (columns) of a cylinder; in
-/// each, the tiles that lie under before those over them, then by column / row.
-pub fn steps(w: &Weave) -> Vec<Step> {
-    let cyl = w.spec.layout == LayoutKind::Cylinder;
-    let groups = if cyl { w.spec.cols } else { w.spec.rows };
-    (0..groups)
-        .map(|g| {
-            let mut tiles: Vec<usize> = (0..w.tiles.len())
-                .filter(|&i| {
-                    let t = &w.tiles[i];
-                    (if cyl { t.col } else { t.row }) == g
-                })
-                .collect();
-            tiles.sort_by_key(|&i| {
-                let t = &w.tiles[i];
-                (t.over, if cyl { t.row } else { t.col }, t.thread)
-            });
-            Step {
-                name: if cyl {
-                    format!("ring {g} (column {g}, warp {g})")
-                } else {
-                    format!("row {g} (weft {g})")
-                },
-                tiles,
-            }
-        })
-        .collect()
-}
-
-/// The unit direction a tile moves along into its place.
-pub fn slide_direction(w: &Weave, t: &Placed) -> DVec3 {
-    match w.spec.layout {
-        LayoutKind::Cylinder => {
-            let c = centre(t);
-            -DVec3::new(0.0, c.y, c.z)
-                .try_normalize()
-                .unwrap_or(DVec3::Z)
-        }
-        _ => -DVec3::Z,
-    }
-}
-
-fn centre(t: &Placed) -> DVec3 {
-    let n = t.mesh.positions.len().max(1) as f64;
-    t.mesh.positions.iter().copied().sum::<DVec3>() / n
-}
+/// Colour of the motion arrows.
+const ARROW_RGB: [f64; 3] = [0.05, 0.05, 0.05];
 
 /// The view of the step pictures.
 pub fn step_view(w: &Weave) -> View {
@@ -87,218 +35,283 @@ pub fn step_view(w: &Weave) -> View {
     }
 }
 
-/// Draws the sliding arrow of a new tile.
-fn slide_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, t: &Placed) {
-    let d = slide_direction(w, t);
-    let len = w.cell_mm
-        * if w.spec.layout == LayoutKind::Cylinder {
-            0.5
-        } else {
-            0.9
-        };
-    let tip = centre(t) - d * (w.cell_mm * 0.55);
-    let tail = tip - d * len;
-    let (a, b) = (frame.map(tail), frame.map(tip));
-    let colour = [0.05, 0.05, 0.05];
-    c.line(vec![a, b], Pen::solid(colour, 0.35));
-    c.polygon(arrow_head(b, a, 2.2), Some(colour), None);
+fn centre(w: &Weave, tile: usize) -> DVec3 {
+    let m = &w.tiles[tile].mesh;
+    let n = m.positions.len().max(1) as f64;
+    m.positions.iter().copied().sum::<DVec3>() / n
 }
 
-/// What a step adds, summarised: per (type, thread, over, turn) the columns or rows.
-fn summary(w: &Weave, s: &Step) -> Vec<String> {
+/// The arrow of one move on the page: a lyon path (shaft and head) ending just outside the
+/// tile's centre, along the motion; returns the tail (for the tile's label).
+fn motion_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, tile: usize, d: DVec3) -> DVec2 {
     let cyl = w.spec.layout == LayoutKind::Cylinder;
-    let mut groups: BTreeMap<(bool, String, &str, String), Vec<usize>> = BTreeMap::new();
-    for &i in &s.tiles {
-        let t = &w.tiles[i];
+    let len = w.cell_mm * if cyl { 0.5 } else { 0.9 };
+    let tip3 = centre(w, tile) - d * (w.cell_mm * 0.55);
+    let (tail, tip) = (frame.map(tip3 - d * len), frame.map(tip3));
+    let head = 2.2;
+    let mut b = lyon::path::Path::builder();
+    let q = |v: DVec2| lyon::math::point(v.x as f32, v.y as f32);
+    b.begin(q(tail));
+    let base = tip - (tip - tail).normalize_or_zero() * head * 0.6;
+    b.line_to(q(base));
+    b.end(false);
+    let corners = arrow_head(tip, tail, head);
+    if corners.len() == 3 {
+        b.begin(q(corners[0]));
+        b.line_to(q(corners[1]));
+        b.line_to(q(corners[2]));
+        b.end(true);
+    }
+    for (pts, closed) in flatten(&b.build(), TOLERANCE_MM) {
+        if closed {
+            c.polygon(pts, Some(ARROW_RGB), None);
+        } else {
+            c.line(pts, Pen::solid(ARROW_RGB, 0.35));
+        }
+    }
+    tail
+}
+
+/// One line of a step's parts list: tiles of one type, thread and turn.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartLine {
+    /// The type's label.
+    pub label: String,
+    /// The tiles (indices into `Weave::tiles`).
+    pub tiles: Vec<usize>,
+    /// The text.
+    pub text: String,
+}
+
+/// What a step adds, grouped per (type, thread, turn): count, turn, cells, attachments.
+pub fn part_lines(w: &Weave, s: &Step) -> Vec<PartLine> {
+    let cyl = w.spec.layout == LayoutKind::Cylinder;
+    let mut groups: BTreeMap<(String, &str, String), Vec<usize>> = BTreeMap::new();
+    for m in &s.moves {
+        let t = &w.tiles[m.tile];
         // Cylinder types are defined in their cell's frame: each sits in its cell as on its
         // folding page, its top (+z) away from the axis; the turn around the ring is the cell's.
         let turn = if cyl {
-            "its top (up on the folding page) facing away from the axis".to_string()
+            "its top (up on its folding page) facing away from the axis".to_string()
         } else {
             describe(&t.transform)
         };
-        let key = (
-            t.over,
-            w.types[t.type_index].label.clone(),
-            t.thread.name(),
-            turn,
-        );
-        groups
-            .entry(key)
-            .or_default()
-            .push(if cyl { t.row } else { t.col });
+        let key = (w.types[t.type_index].label.clone(), t.thread.name(), turn);
+        groups.entry(key).or_default().push(m.tile);
     }
-    let (down, under, over) = if cyl {
-        ("towards the axis", "inside (under)", "outside (over)")
-    } else {
-        ("straight down", "under", "over")
-    };
+    let g = s.group;
+    let under = s.layer == Layer::Under;
     let mut out = Vec::new();
-    for ((is_over, label, thread, turn), at) in groups {
-        let at: Vec<String> = at.iter().map(|v| v.to_string()).collect();
-        out.push(format!(
-            "{} x {label}, {thread} {}, {turn}; slide it {down} into {} {}",
-            at.len(),
-            if is_over { over } else { under },
-            if cyl { "rows" } else { "columns" },
-            at.join(", ")
-        ));
+    for ((label, thread, turn), tiles) in groups {
+        let along: Vec<String> = tiles
+            .iter()
+            .map(|&i| (if cyl { w.tiles[i].row } else { w.tiles[i].col }).to_string())
+            .collect();
+        let cells = if cyl {
+            format!("ring {g}, rows {}", along.join(", "))
+        } else {
+            format!("row {g}, columns {}", along.join(", "))
+        };
+        let warp = thread == Thread::Warp.name();
+        // The thread runs across the groups (a warp across rows, a weft across rings) or
+        // along the group; its tile meets the tiles of its thread on both sides.
+        let across = if cyl { !warp } else { warp };
+        let attach = match (across, g) {
+            (true, 0) => "it starts its thread: nothing to attach to yet".to_string(),
+            (true, _) => format!(
+                "its magnets meet the {thread} tile of {} {} in the same {}",
+                if cyl { "ring" } else { "row" },
+                g - 1,
+                if cyl { "row" } else { "column" }
+            ),
+            (false, _) => format!(
+                "its magnets meet the {thread} tiles beside it in this {}",
+                if cyl { "ring" } else { "row" }
+            ),
+        };
+        let side = match (under, cyl) {
+            (true, false) => "under (lower side)",
+            (false, false) => "over (upper side)",
+            (true, true) => "under (inside)",
+            (false, true) => "over (outside)",
+        };
+        let text = format!(
+            "{} x tile {label}, {thread} {side}, {turn}; into {cells}; {attach}",
+            tiles.len()
+        );
+        out.push(PartLine {
+            label,
+            tiles,
+            text,
+        });
     }
     out
+}
+
+/// "4 x tile A, 4 x tile B = 8 tiles": the parts count of a step.
+pub fn parts_count(w: &Weave, s: &Step) -> String {
+    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+    for m in &s.moves {
+        *counts
+            .entry(w.types[w.tiles[m.tile].type_index].label.as_str())
+            .or_default() += 1;
+    }
+    let parts: Vec<String> = counts
+        .iter()
+        .map(|(l, c)| format!("{c} x tile {l}"))
+        .collect();
+    format!("{} = {} tiles", parts.join(", "), s.moves.len())
 }
 
 /// Adds the step pages (two steps per page).
 pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
     let scene = weave_scene(w);
-    let view = step_view(w);
-    let render = Render::new(&scene, view);
-    let all = steps(w);
-    let n = all.len();
+    let render = Render::new(&scene, step_view(w));
+    let o: Order = order(w);
+    let n = o.steps.len();
     let left = doc.left();
     let width = doc.content_width();
     let bottom = doc.bottom();
     let mut placed = vec![false; w.tiles.len()];
-    for (k, pair) in all.chunks(2).enumerate() {
+    for (k, pair) in o.steps.chunks(2).enumerate() {
         let heading = format!("Assembly, step by step ({} of {})", k + 1, n.div_ceil(2));
         let (c, y0) = doc.page(&heading);
         let block = (bottom - y0) / 2.0;
         for (j, s) in pair.iter().enumerate() {
             let number = 2 * k + j + 1;
             let y = y0 + j as f64 * block;
-            let pic_w = width * 0.56;
-            let mut new = vec![false; w.tiles.len()];
-            for &i in &s.tiles {
-                new[i] = true;
-            }
-            let frame = render.fit([left, y + 8.0, pic_w, block - 14.0], 2.0);
-            render.draw(c, &frame, &|i| {
-                if new[i] {
-                    Some(scene.objects[i].paint)
-                } else if placed[i] {
-                    Some(Paint::solid(BUILT_RGB))
-                } else {
-                    None
-                }
-            });
-            for &i in &s.tiles {
-                slide_arrow(c, &frame, w, &w.tiles[i]);
-            }
-            c.styled_text(
-                DVec2::new(left, y + 4.0),
-                BODY_MM * 1.1,
-                Anchor::Start,
-                true,
-                [0.0; 3],
-                &format!("Step {number} of {n}: {}", s.name),
-            );
-            let x = left + pic_w + 4.0;
-            let tw = width - pic_w - 4.0;
-            let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
-            for &i in &s.tiles {
-                *counts
-                    .entry(w.types[w.tiles[i].type_index].label.as_str())
-                    .or_default() += 1;
-            }
-            let parts: Vec<String> = counts
-                .iter()
-                .map(|(l, c)| format!("{c} x tile {l}"))
-                .collect();
-            let built = placed.iter().filter(|p| **p).count();
-            let mut ty = y + 12.0;
-            c.styled_text(
-                DVec2::new(x, ty),
-                BODY_MM * 0.9,
-                Anchor::Start,
-                true,
-                [0.0; 3],
-                &format!("Parts: {}", parts.join(", ")),
-            );
-            ty += BODY_MM * 1.4;
-            ty = c.paragraph(
-                DVec2::new(x, ty),
-                SMALL_MM,
-                tw,
-                &format!(
-                    "Grey: the {built} tiles already in place. In colour: the {} tiles of this \
-                     step; the arrows show the way each one slides in. Put the tiles that lie \
-                     under first, then those over them:",
-                    s.tiles.len()
-                ),
-            ) + 1.0;
-            let lines = summary(w, s);
-            let limit = y + block - 4.0 * SMALL_MM;
-            for (k, line) in lines.iter().enumerate() {
-                if ty > limit {
-                    c.text(
-                        DVec2::new(x, ty),
-                        SMALL_MM,
-                        Anchor::Start,
-                        &format!(
-                            "... and {} more groups: see the pattern map",
-                            lines.len() - k
-                        ),
-                    );
-                    break;
-                }
-                c.text(DVec2::new(x, ty), SMALL_MM, Anchor::Start, "-");
-                ty = c.paragraph(DVec2::new(x + 3.0, ty), SMALL_MM, tw - 3.0, line) + 0.8;
-            }
-            for &i in &s.tiles {
-                placed[i] = true;
+            step_block(c, w, &render, s, &placed, [left, y, width, block], number, n);
+            for m in &s.moves {
+                placed[m.tile] = true;
             }
         }
     }
 }
 
-/// Adds the magnet page.
-pub fn magnet_page(doc: &mut Doc, kit: &Kit) {
-    let left = doc.left();
-    let width = doc.content_width();
-    let (c, mut y) = doc.page("Magnets");
-    let text = match &kit.magnets {
-        Some(m) => format!(
-            "This object uses {} disc magnets of {} mm diameter and {} mm height.",
-            m.count, m.diameter_mm, m.height_mm
-        ),
-        None => "The magnet pockets of this kit are not computed yet: this version of \
-                 wovenfold writes no magnets.json, so no pocket is marked on the nets. Build the \
-                 object without magnets (the tiles interlock and hold by their shape), or add \
-                 them by hand following the rule below."
-            .to_string(),
+/// One step in the rectangle `r` (x, y, width, height).
+#[allow(clippy::too_many_arguments)]
+fn step_block(
+    c: &mut Canvas,
+    w: &Weave,
+    render: &Render,
+    s: &Step,
+    placed: &[bool],
+    r: [f64; 4],
+    number: usize,
+    n: usize,
+) {
+    let [left, y, width, block] = r;
+    let cyl = w.spec.layout == LayoutKind::Cylinder;
+    let which = match (s.layer, cyl) {
+        (Layer::Under, false) => "the tiles that lie under",
+        (Layer::Over, false) => "the tiles that lie over",
+        (Layer::Under, true) => "the inside (under) tiles",
+        (Layer::Over, true) => "the outside (over) tiles",
     };
-    y = c.paragraph(DVec2::new(left, y), BODY_MM, width, &text) + 3.0;
-    for (title, body) in [
-        (
-            "The rule",
-            "Neighbouring tiles along a thread meet in all four combinations of plain and \
-             flipped. Put a pair of magnets on each connecting face, one above the other across \
-             the thickness, with opposite poles facing out; the opposite face of the tile \
-             carries the same pair with the poles swapped. Then every contact is N against S.",
+    bold(
+        c,
+        DVec2::new(left, y + 4.0),
+        BODY_MM * 1.1,
+        &format!(
+            "Step {number} of {n}: {} {}, {which}",
+            o_group(cyl),
+            s.group
         ),
-        (
-            "Check each magnet before gluing",
-            "Mark one pole of a spare test magnet with a dot of paint: that is its N side. Hold \
-             it over the magnet you are about to glue: if they attract, the face towards the \
-             test magnet's mark is S. Glue it with the pole the pocket's mark asks for facing \
-             out, and check again once the glue is set.",
-        ),
-        (
-            "Safety",
-            "Small strong magnets are dangerous if swallowed: two magnets swallowed can attract \
-             through the intestine walls. Keep magnets and unfinished tiles away from children \
-             and pets; the magnets must stay enclosed in the finished tiles. Keep magnets away \
-             from pacemakers, cards and screens; they pinch fingers when they snap together.",
-        ),
-    ] {
-        c.styled_text(
-            DVec2::new(left, y),
-            BODY_MM,
-            Anchor::Start,
-            true,
-            [0.0; 3],
-            title,
-        );
-        y += BODY_MM * 1.5;
-        y = c.paragraph(DVec2::new(left, y), BODY_MM * 0.9, width, body) + 4.0;
+    );
+    let pic_w = width * 0.5;
+    let mut new = vec![false; w.tiles.len()];
+    for m in &s.moves {
+        new[m.tile] = true;
     }
+    let frame = render.fit([left, y + 8.0, pic_w, block - 14.0], 2.0);
+    render.draw(c, &frame, &|i| {
+        if new[i] {
+            Some(Paint::thread(w.tiles[i].thread.name()))
+        } else if placed[i] {
+            Some(Paint::solid(BUILT_RGB))
+        } else {
+            None
+        }
+    });
+    for m in &s.moves {
+        let tail = motion_arrow(c, &frame, w, m.tile, m.direction);
+        c.styled_text(
+            tail + DVec2::new(0.0, -1.0),
+            SMALL_MM * 0.9,
+            Anchor::Middle,
+            true,
+            ARROW_RGB,
+            &w.types[w.tiles[m.tile].type_index].label,
+        );
+    }
+    let x = left + pic_w + 4.0;
+    let tw = width - pic_w - 4.0;
+    let mut ty = y + 12.0;
+    ty = bold_paragraph(c, DVec2::new(x, ty), tw, &format!("Motion: {}.", s.motion));
+    ty += 1.0;
+    ty = bold_paragraph(
+        c,
+        DVec2::new(x, ty),
+        tw,
+        &format!("Parts of this step: {}", parts_count(w, s)),
+    );
+    ty += 1.0;
+    let built = placed.iter().filter(|p| **p).count();
+    ty = c.paragraph(
+        DVec2::new(x, ty),
+        SMALL_MM,
+        tw,
+        &format!(
+            "Grey: the {built} tiles already in place. In colour: the {} tiles of this step, \
+             each with an arrow showing its motion and its type letter. Every tile goes in by \
+             that one straight motion and touches no placed tile on its way.",
+            s.moves.len()
+        ),
+    ) + 1.0;
+    let lines = part_lines(w, s);
+    let limit = y + block - 4.0 * SMALL_MM;
+    let glyph_mm = 4.0;
+    for (k, line) in lines.iter().enumerate() {
+        if ty > limit {
+            c.text(
+                DVec2::new(x, ty),
+                SMALL_MM,
+                Anchor::Start,
+                &format!(
+                    "... and {} more groups of tiles: see the pattern map",
+                    lines.len() - k
+                ),
+            );
+            break;
+        }
+        let t = &w.tiles[line.tiles[0]];
+        let (dir, up) = glyph(t, w.spec.layout);
+        draw_glyph(
+            c,
+            DVec2::new(x + glyph_mm / 2.0, ty - SMALL_MM * 0.35),
+            dir,
+            up,
+            glyph_mm * 0.9,
+            [0.0; 3],
+        );
+        ty = c.paragraph(
+            DVec2::new(x + glyph_mm + 1.5, ty),
+            SMALL_MM,
+            tw - glyph_mm - 1.5,
+            &line.text,
+        ) + 0.8;
+    }
+}
+
+fn o_group(cyl: bool) -> &'static str {
+    if cyl { "ring" } else { "row" }
+}
+
+fn bold_paragraph(c: &mut Canvas, at: DVec2, width: f64, text: &str) -> f64 {
+    let mut y = at.y;
+    for line in crate::render::canvas::wrap(text, SMALL_MM * 1.1, width) {
+        bold(c, DVec2::new(at.x, y), SMALL_MM * 1.1, &line);
+        y += SMALL_MM * 1.1 * 1.35;
+    }
+    y
 }

@@ -3,7 +3,7 @@
 //! the kit.
 
 use std::path::Path;
-use wovenfold::assembly::{Kit, KitType, Paper, assembly_pdf};
+use wovenfold::assembly::{Kit, KitType, MagnetInfo, Paper, assembly_pdf};
 use wovenfold::job::Job;
 use wovenfold::mesh::Mesh;
 use wovenfold::net::Net;
@@ -54,7 +54,9 @@ pub fn job_name(_job: &Job, source: Option<&Path>) -> String {
     }
 }
 
-/// Adds `assembly.pdf` to the kit in `dir`.
+/// Adds `assembly.pdf` to the kit in `dir`; `magnets` is the plan `magnets.json` is written
+/// from (`None` when the kit has no magnets).
+#[allow(clippy::too_many_arguments)]
 pub fn add_assembly(
     out: &mut KitWriter,
     dir: &Path,
@@ -63,6 +65,7 @@ pub fn add_assembly(
     weave: Option<&Weave>,
     types: &[TypeNet],
     report: Option<&ComposeReport>,
+    magnets: Option<&wovenfold::magnets::MagnetPlan>,
 ) -> String {
     let p = job
         .tile_params()
@@ -92,6 +95,13 @@ pub fn add_assembly(
             w.spec.rows
         );
         lines.push(grid);
+        params = match magnets {
+            Some(m) => format!(
+                "{params}; magnets {} x {} mm",
+                m.spec.diameter_mm, m.spec.height_mm
+            ),
+            None => format!("{params}; no magnets"),
+        };
         if let Some(r) = w.radius_mm {
             lines.push(format!(
                 "radius {r} mm (axis to cell centres), radial depth {} mm",
@@ -121,7 +131,7 @@ pub fn add_assembly(
                 mirror_of: t.mirror_of.clone(),
             })
             .collect(),
-        magnets: None,
+        magnets: magnets.map(MagnetInfo::from_plan),
     };
     out.add(dir.join("assembly.pdf"), assembly_pdf(&kit));
     "assembly.pdf".to_string()

@@ -188,6 +188,7 @@ pub fn run(c: BuildCmd) -> CliResult {
             None,
             &[guide],
             report.as_ref(),
+            None,
         ));
     }
     let mut summary = serde_json::json!({

@@ -377,6 +377,7 @@ pub fn build_job(
             Some(&w),
             &type_nets,
             report.as_ref(),
+            magnets.as_ref(),
         ));
     }
     let mut summary = summary_json(&w, &[], None);
