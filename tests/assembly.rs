@@ -1,7 +1,8 @@
 //! The assembly instructions as a builder gets them: `build` of the planar plain, planar twill
 //! and cylinder samples (and the default one-tile job) writes `assembly.pdf`; it parses, has
 //! its sections (text search), true page sizes (A4 or Letter from the job) and the same bytes
-//! on every run.
+//! on every run. The step pages name the motion, their parts counts add up to the layout's
+//! tiles, and the magnets printed on the cover are those of `magnets.json`.
 
 use lopdf::Document;
 use std::path::{Path, PathBuf};
@@ -63,7 +64,12 @@ fn collect(o: &lopdf::Object, out: &mut String) {
     }
 }
 
-fn check_kit(job: Option<&str>, paper: (f32, f32), sections: &[&str]) -> Vec<String> {
+/// Checks a kit; returns the text of every page and the folder of the kit.
+fn check_kit(
+    job: Option<&str>,
+    paper: (f32, f32),
+    sections: &[&str],
+) -> (Vec<String>, tempfile::TempDir) {
     let t = tempfile::tempdir().unwrap();
     let (a, b) = (t.path().join("a"), t.path().join("b"));
     build(job, &a);
@@ -95,12 +101,74 @@ fn check_kit(job: Option<&str>, paper: (f32, f32), sections: &[&str]) -> Vec<Str
             "{job:?} page {}: the parameters in the footer",
             i + 1
         );
+        let name = match job {
+            Some(j) => format!(
+                "job {}",
+                Path::new(j).file_name().unwrap().to_string_lossy()
+            ),
+            None => "default job".to_string(),
+        };
+        assert!(t.contains(&name), "{job:?} page {}: no {name:?}", i + 1);
     }
     let all = texts.join("\n");
     for s in sections {
         assert!(all.contains(s), "{job:?}: no {s:?} in the PDF");
     }
-    texts
+    (texts, t)
+}
+
+/// The text of the pages as one string, wrapped lines joined again.
+fn flat(texts: &[String]) -> String {
+    texts.join(" ").replace('\n', " ")
+}
+
+/// The sum of the parts counts of the steps ("Parts of this step: ... = N tiles") and the
+/// number of steps.
+fn parts_total(texts: &[String]) -> (usize, usize) {
+    let all = flat(texts);
+    let mut total = 0;
+    let mut steps = 0;
+    for part in all.split("Parts of this step: ").skip(1) {
+        let after = part.split(" = ").nth(1).expect("a count");
+        let n: usize = after.split(' ').next().unwrap().parse().expect("a number");
+        total += n;
+        steps += 1;
+    }
+    (total, steps)
+}
+
+fn json(dir: &Path, name: &str) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join(name)).expect(name)).expect(name)
+}
+
+/// The step pages add up to the layout and the cover's magnets are `magnets.json`'s.
+fn check_steps_and_magnets(texts: &[String], dir: &Path, motion: &str) {
+    let tiles = json(dir, "placements.json")["tiles"]
+        .as_array()
+        .unwrap()
+        .len();
+    let (total, steps) = parts_total(texts);
+    assert!(steps >= 2, "{steps} steps");
+    assert_eq!(total, tiles, "the steps' parts add up to the tiles");
+    let all = flat(texts);
+    assert_eq!(
+        all.matches(&format!("Motion: {motion}")).count(),
+        steps,
+        "every step names its motion"
+    );
+    let magnets = json(dir, "magnets.json")["magnets"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert!(magnets > 0);
+    assert!(
+        all.contains(&format!("magnets: {magnets} neodymium disc magnets")),
+        "the cover's magnet count is magnets.json's ({magnets})"
+    );
+    assert!(all.contains(&format!("This object uses {magnets} neodymium")));
+    assert!(!all.contains("not computed"), "no magnets left uncomputed");
+    assert!(all.contains("pole that must face OUT"));
+    assert!(all.contains("Find the poles with a test magnet"));
 }
 
 const A4: (f32, f32) = (595.2756, 841.8898);
@@ -108,7 +176,7 @@ const LETTER: (f32, f32) = (612.0, 792.0);
 
 #[test]
 fn plain_slab_instructions() {
-    let texts = check_kit(
+    let (texts, dir) = check_kit(
         Some(&sample("plain-slab.toml")),
         A4,
         &[
@@ -120,22 +188,32 @@ fn plain_slab_instructions() {
             "Fold order",
             "closes the tile",
             "Pattern map",
-            "Step 1 of 4: row 0",
-            "Step 4 of 4: row 3",
-            "slide it straight down",
+            "Step 1 of 8: row 0, the tiles that lie under",
+            "Step 8 of 8: row 3, the tiles that lie over",
+            "Motion: lower each tile straight down onto its place",
             "Magnets",
             "Safety",
             "job plain-slab.toml",
+            "magnets 6 x 2 mm",
         ],
     );
-    // Every step lists its parts: a 4-column row adds 8 tiles.
-    let steps = texts.join("\n");
-    assert_eq!(steps.matches("Parts: 8 x tile A").count(), 4, "{steps}");
+    check_steps_and_magnets(
+        &texts,
+        &dir.path().join("a"),
+        "lower each tile straight down",
+    );
+    // Every step lists its parts: a 4-column row adds 4 under tiles, then 4 over tiles.
+    let all = flat(&texts);
+    assert_eq!(
+        all.matches("Parts of this step: 4 x tile A = 4 tiles")
+            .count(),
+        8
+    );
 }
 
 #[test]
 fn twill_slab_instructions() {
-    check_kit(
+    let (texts, dir) = check_kit(
         Some(&sample("twill-slab.toml")),
         A4,
         &[
@@ -146,11 +224,16 @@ fn twill_slab_instructions() {
             "Bill of materials",
         ],
     );
+    check_steps_and_magnets(
+        &texts,
+        &dir.path().join("a"),
+        "lower each tile straight down",
+    );
 }
 
 #[test]
 fn cylinder_instructions() {
-    check_kit(
+    let (texts, dir) = check_kit(
         Some(&sample("cylinder-plain.toml")),
         A4,
         &[
@@ -159,14 +242,40 @@ fn cylinder_instructions() {
             "Folding tile D",
             "Pattern map (the cylinder unrolled)",
             "ring 0",
-            "towards the axis",
+            "Step 1 of 4: ring 0, the inside (under) tiles",
+            "Tile D: 4 pockets",
         ],
+    );
+    check_steps_and_magnets(
+        &texts,
+        &dir.path().join("a"),
+        "push each tile straight in towards the axis",
     );
 }
 
 #[test]
+fn kits_without_magnets_say_so() {
+    let t = tempfile::tempdir().unwrap();
+    let src = std::fs::read_to_string(sample("plain-slab.toml")).unwrap();
+    let job = t.path().join("no-magnets.toml");
+    std::fs::write(&job, src.replace("[weave]", "[weave]\nmagnets = false")).unwrap();
+    let out = t.path().join("kit");
+    build(Some(job.to_str().unwrap()), &out);
+    assert!(!out.join("magnets.json").exists());
+    let (_, texts) = read(&std::fs::read(out.join("assembly.pdf")).unwrap());
+    let all = flat(&texts);
+    assert!(
+        all.contains("magnets: none; this kit was made without magnets"),
+        "{all}"
+    );
+    assert!(all.contains("No magnets: this kit was made without magnets"));
+    assert!(!all.contains("Glue the magnets into their pockets"));
+    assert!(all.contains("no magnets"), "the footer says so");
+}
+
+#[test]
 fn default_job_gets_a_folding_guide() {
-    let texts = check_kit(
+    let (texts, _dir) = check_kit(
         None,
         A4,
         &[

@@ -301,7 +301,12 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
     bold(c, DVec2::new(left, y), BODY_MM, "Fold order");
     y += BODY_MM * 1.6;
     for (i, s) in steps.iter().enumerate() {
-        bold(c, DVec2::new(left, y), BODY_MM * 0.9, &format!("{}.", i + 1));
+        bold(
+            c,
+            DVec2::new(left, y),
+            BODY_MM * 0.9,
+            &format!("{}.", i + 1),
+        );
         y = c.paragraph(DVec2::new(left + 6.0, y), BODY_MM * 0.9, width - 6.0, s) + 1.0;
     }
     y += 2.0;

@@ -16,7 +16,7 @@ use crate::weave::Weave;
 use glam::{DVec2, DVec3};
 
 /// Height of one type's block of pictures (mm).
-const BLOCK_MM: f64 = 52.0;
+const BLOCK_MM: f64 = 56.0;
 /// A pocket is drawn when the surface seen at its centre is within this of it (mm, depth
 /// along the view): the pocket's own face, not one in front of it.
 const SEEN_MM: f64 = 1e-3;
@@ -32,7 +32,14 @@ pub fn pole(p: &KitPocket) -> &'static str {
 
 /// Draws the folded type `t` seen from `view` in `rect` with its pockets; returns how many
 /// pockets it shows.
-fn draw_type(c: &mut Canvas, w: &Weave, m: &MagnetInfo, t: usize, view: View, rect: [f64; 4]) -> usize {
+fn draw_type(
+    c: &mut Canvas,
+    w: &Weave,
+    m: &MagnetInfo,
+    t: usize,
+    view: View,
+    rect: [f64; 4],
+) -> usize {
     let ty = &w.types[t];
     let scene = Scene::from_mesh(&ty.mesh, &ty.label, Paint::solid(MESH_RGB));
     let r = Render::new(&scene, view);
@@ -147,9 +154,9 @@ pub fn magnet_pages(doc: &mut Doc, kit: &Kit, w: &Weave) {
         let pic_w = width * 0.3;
         for (k, (view, name)) in views.iter().enumerate() {
             let x = left + k as f64 * (pic_w + 4.0);
-            draw_type(c, w, m, t, *view, [x, y + 2.0, pic_w, BLOCK_MM - 10.0]);
+            draw_type(c, w, m, t, *view, [x, y + 2.0, pic_w, BLOCK_MM - 13.0]);
             c.text(
-                DVec2::new(x + pic_w / 2.0, y + BLOCK_MM - 4.5),
+                DVec2::new(x + pic_w / 2.0, y + BLOCK_MM - 8.0),
                 SMALL_MM,
                 Anchor::Middle,
                 name,

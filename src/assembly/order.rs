@@ -247,7 +247,11 @@ fn crossings(m: &Mesh, o: DVec3, d: DVec3) -> Option<Vec<f64>> {
                 if u.abs() < EDGE_BARY || v.abs() < EDGE_BARY || w.abs() < EDGE_BARY {
                     return None;
                 }
-                winding += if e1.cross(e2).dot(normal) > 0.0 { 1 } else { -1 };
+                winding += if e1.cross(e2).dot(normal) > 0.0 {
+                    1
+                } else {
+                    -1
+                };
                 at = e2.dot(q) / det;
             }
         }
@@ -315,7 +319,8 @@ pub fn sweep_check(w: &Weave, order: &Order, spacing_mm: f64) -> Result<SweepRep
             for q0 in pts {
                 let mut cast = None;
                 for k in 0..=RETRIES {
-                    let q = q0 + DVec2::new(0.7548776662, 0.5698402910) * (k as f64 * RETRY_OFFSET_MM);
+                    let q =
+                        q0 + DVec2::new(0.7548776662, 0.5698402910) * (k as f64 * RETRY_OFFSET_MM);
                     let o = u * q.x + v * q.y;
                     if let (Some(ca), Some(cb)) = (crossings(a, o, d), crossings(b, o, d)) {
                         cast = Some((q, o, ca, cb));

@@ -139,11 +139,7 @@ pub fn part_lines(w: &Weave, s: &Step) -> Vec<PartLine> {
             "{} x tile {label}, {thread} {side}, {turn}; into {cells}; {attach}",
             tiles.len()
         );
-        out.push(PartLine {
-            label,
-            tiles,
-            text,
-        });
+        out.push(PartLine { label, tiles, text });
     }
     out
 }
@@ -180,7 +176,16 @@ pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
         for (j, s) in pair.iter().enumerate() {
             let number = 2 * k + j + 1;
             let y = y0 + j as f64 * block;
-            step_block(c, w, &render, s, &placed, [left, y, width, block], number, n);
+            step_block(
+                c,
+                w,
+                &render,
+                s,
+                &placed,
+                [left, y, width, block],
+                number,
+                n,
+            );
             for m in &s.moves {
                 placed[m.tile] = true;
             }
