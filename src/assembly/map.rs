@@ -166,20 +166,9 @@ pub fn map_page(doc: &mut Doc, _kit: &Kit, w: &Weave) {
          turned upside down (a half-turn about its long axis)."
     };
     y = c.paragraph(DVec2::new(left, y), SMALL_MM, width - 30.0, text);
-    draw_glyph(
-        c,
-        DVec2::new(left + width - 20.0, y - 6.0),
-        DVec2::new(0.0, -1.0),
-        true,
-        7.0,
-        [0.0; 3],
-    );
-    draw_glyph(
-        c,
-        DVec2::new(left + width - 8.0, y - 6.0),
-        DVec2::new(0.0, -1.0),
-        false,
-        7.0,
-        [0.0; 3],
-    );
+    // The two glyphs the text explains: right side up (filled), upside down (hollow).
+    for (dx, up) in [(20.0, true), (8.0, false)] {
+        let at = DVec2::new(left + width - dx, y - 6.0);
+        draw_glyph(c, at, DVec2::new(0.0, -1.0), up, 7.0, [0.0; 3]);
+    }
 }
