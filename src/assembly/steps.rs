@@ -44,10 +44,7 @@ fn centre(w: &Weave, tile: usize) -> DVec3 {
 /// The arrow of one move on the page: a lyon path (shaft and head) ending just outside the
 /// tile's centre, along the motion; returns the tail (for the tile's label).
 fn motion_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, tile: usize, d: DVec3) -> DVec2 {
-    let cyl = w.spec.layout == LayoutKind::Cylinder;
-    let len = w.cell_mm * if cyl { 0.5 } else { 0.9 };
-    let tip3 = centre(w, tile) - d * (w.cell_mm * 0.55);
-    let (tail, tip) = (frame.map(tip3 - d * len), frame.map(tip3));
+    let (tip, tail) = arrow_ends(frame, w, tile, d);
     let head = 2.2;
     let mut b = lyon::path::Path::builder();
     let q = |v: DVec2| lyon::math::point(v.x as f32, v.y as f32);
@@ -70,6 +67,43 @@ fn motion_arrow(c: &mut Canvas, frame: &Frame, w: &Weave, tile: usize, d: DVec3)
         }
     }
     tail
+}
+
+/// Where a move's arrow starts and ends on the page (tip, tail): it ends just outside the
+/// tile's centre and points along the motion.
+fn arrow_ends(frame: &Frame, w: &Weave, tile: usize, d: DVec3) -> (DVec2, DVec2) {
+    let cyl = w.spec.layout == LayoutKind::Cylinder;
+    let len = w.cell_mm * if cyl { 0.4 } else { 0.9 };
+    let tip3 = centre(w, tile) - d * (w.cell_mm * if cyl { 0.45 } else { 0.55 });
+    (frame.map(tip3), frame.map(tip3 - d * len))
+}
+
+/// The frame of a step picture: the scene fitted into `rect`, then shrunk so that the arrows
+/// (and their labels) stay inside it too.
+fn step_frame(render: &Render, w: &Weave, s: &Step, rect: [f64; 4]) -> Frame {
+    let f0 = render.fit(rect, 2.0);
+    let (mut lo, mut hi) = (
+        DVec2::new(rect[0], rect[1]),
+        DVec2::new(rect[0] + rect[2], rect[1] + rect[3]),
+    );
+    let label = SMALL_MM * 1.5;
+    for m in &s.moves {
+        let (_, tail) = arrow_ends(&f0, w, m.tile, m.direction);
+        lo = lo.min(tail - DVec2::splat(label));
+        hi = hi.max(tail + DVec2::splat(label));
+    }
+    // Per side, how far the arrows reach out of the rectangle (at most 30 % of it).
+    let (wx, hy) = (rect[2] * 0.3, rect[3] * 0.3);
+    let l = (rect[0] - lo.x).clamp(0.0, wx);
+    let t = (rect[1] - lo.y).clamp(0.0, hy);
+    let r = (hi.x - rect[0] - rect[2]).clamp(0.0, wx);
+    let b = (hi.y - rect[1] - rect[3]).clamp(0.0, hy);
+    if l + t + r + b <= 0.0 {
+        return f0;
+    }
+    // Shrinking the scene pulls the arrows in as well, so this inset is enough.
+    let inset = [rect[0] + l, rect[1] + t, rect[2] - l - r, rect[3] - t - b];
+    render.fit(inset, 2.0)
 }
 
 /// One line of a step's parts list: tiles of one type, thread and turn.
@@ -228,7 +262,7 @@ fn step_block(
     for m in &s.moves {
         new[m.tile] = true;
     }
-    let frame = render.fit([left, y + 8.0, pic_w, block - 14.0], 2.0);
+    let frame = step_frame(render, w, s, [left, y + 8.0, pic_w, block - 14.0]);
     render.draw(c, &frame, &|i| {
         if new[i] {
             Some(Paint::thread(w.tiles[i].thread.name()))
