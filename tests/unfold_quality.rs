@@ -289,3 +289,172 @@ fn the_search_is_deterministic_whatever_the_threads() {
     .unwrap();
     check_all(&c, "fuze seed 7");
 }
+
+// ---------------------------------------------------------------------------------------------
+// A varied local set beyond the shared meshes (generated, nothing copied into the repository).
+
+/// A torus of `n` x `m` planar quads (radii `big`, `small`), as quads or each split into two
+/// coplanar triangles.
+fn torus(n: usize, m: usize, big: f64, small: f64, split: bool) -> Mesh {
+    let t = split_torus(n, m, big, small);
+    if split {
+        return t;
+    }
+    let faces = t
+        .faces
+        .chunks(2)
+        .map(|p| vec![p[0][0], p[0][1], p[0][2], p[1][2]])
+        .collect();
+    Mesh::new(t.positions, faces)
+}
+
+/// Deterministic noise in [-1, 1) from an integer (SplitMix64).
+fn noise(i: u64) -> f64 {
+    let mut r = unfold::SplitMix::new(i.wrapping_mul(0x2545_F491_4F6C_DD1D));
+    2.0 * r.next_f64() - 1.0
+}
+
+/// An icosphere of radius `r` subdivided `levels` times (20 * 4^levels triangles), every vertex
+/// moved radially by up to `noise_rel` of the radius.
+fn noisy_sphere(levels: usize, r: f64, noise_rel: f64) -> Mesh {
+    let t = (1.0 + 5f64.sqrt()) / 2.0;
+    let mut pos: Vec<DVec3> = [
+        (-1., t, 0.),
+        (1., t, 0.),
+        (-1., -t, 0.),
+        (1., -t, 0.),
+        (0., -1., t),
+        (0., 1., t),
+        (0., -1., -t),
+        (0., 1., -t),
+        (t, 0., -1.),
+        (t, 0., 1.),
+        (-t, 0., -1.),
+        (-t, 0., 1.),
+    ]
+    .iter()
+    .map(|&(x, y, z)| DVec3::new(x, y, z).normalize())
+    .collect();
+    let mut faces: Vec<[usize; 3]> = vec![
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    for _ in 0..levels {
+        let mut mid: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut m = |a: usize, b: usize, pos: &mut Vec<DVec3>| {
+            *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                pos.push(((pos[a] + pos[b]) * 0.5).normalize());
+                pos.len() - 1
+            })
+        };
+        let mut next = Vec::with_capacity(faces.len() * 4);
+        for [a, b, c] in faces {
+            let (ab, bc, ca) = (m(a, b, &mut pos), m(b, c, &mut pos), m(c, a, &mut pos));
+            next.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
+        }
+        faces = next;
+    }
+    let pos = pos
+        .iter()
+        .enumerate()
+        .map(|(i, p)| *p * r * (1.0 + noise_rel * noise(i as u64)))
+        .collect();
+    Mesh::new(pos, faces.into_iter().map(|f| f.to_vec()).collect())
+}
+
+/// An open, wavy `n` x `n` triangulated sheet with a fin of `n / 2` triangle pairs standing on
+/// its middle row, so that the fin's base edges join three faces (non-manifold).
+fn finned_sheet(n: usize, cell: f64) -> Mesh {
+    let mut pos = Vec::new();
+    for y in 0..=n {
+        for x in 0..=n {
+            let (fx, fy) = (x as f64, y as f64);
+            let z = 0.15 * n as f64 * (0.3 * fx).sin() * (0.23 * fy).cos()
+                + 0.2 * noise((y * (n + 1) + x) as u64);
+            pos.push(DVec3::new(fx, fy, z) * cell);
+        }
+    }
+    let id = |x: usize, y: usize| y * (n + 1) + x;
+    let mut faces = Vec::new();
+    for y in 0..n {
+        for x in 0..n {
+            faces.push(vec![id(x, y), id(x + 1, y), id(x + 1, y + 1)]);
+            faces.push(vec![id(x, y), id(x + 1, y + 1), id(x, y + 1)]);
+        }
+    }
+    // The fin: above the edges (x, n/2) - (x + 1, n/2) for x in n/4 .. 3n/4.
+    let y = n / 2;
+    let base = pos.len();
+    let (x0, x1) = (n / 4, 3 * n / 4);
+    for x in x0..=x1 {
+        let p = pos[id(x, y)];
+        pos.push(p + DVec3::new(0.0, 0.0, 3.0 * cell));
+    }
+    for x in x0..x1 {
+        let top = |k: usize| base + (k - x0);
+        faces.push(vec![id(x, y), top(x + 1), id(x + 1, y)]);
+        faces.push(vec![id(x, y), top(x), top(x + 1)]);
+    }
+    Mesh::new(pos, faces)
+}
+
+/// The local set: (name, mesh, pieces before the local search of issue 12 / Blender where known).
+fn local_set() -> Vec<(&'static str, Mesh)> {
+    vec![
+        ("torus_quads_4608", torus(96, 48, 90.0, 30.0, false)),
+        ("torus_split_9216", torus(96, 48, 90.0, 30.0, true)),
+        ("finned_sheet", finned_sheet(40, 4.0)),
+        ("open_box_k8", open_box(8, 5.0, true)),
+        ("noisy_sphere_20480", noisy_sphere(5, 75.0, 0.02)),
+    ]
+}
+
+/// Prints pieces and time for the shared meshes (150 mm, no piece limit, as in SOURCES.md) and
+/// the local set: `cargo test --release --test unfold_quality -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn measure() {
+    let restarts = std::env::var("RESTARTS")
+        .ok()
+        .and_then(|r| r.parse().ok())
+        .unwrap_or(unfold::DEFAULT_RESTARTS);
+    let opts = UnfoldOptions {
+        restarts,
+        ..UnfoldOptions::default()
+    };
+    let mut all: Vec<(String, Mesh)> = SHARED
+        .iter()
+        .map(|(n, _)| (n.to_string(), mesh(n, 150.0)))
+        .collect();
+    all.extend(local_set().into_iter().map(|(n, m)| (n.to_string(), m)));
+    for (name, m) in all {
+        let t = std::time::Instant::now();
+        let u = unfold::unfold(&m, &opts).unwrap();
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        println!(
+            "MEASURE {name}: faces {} -> {}, pieces {}, {ms:.1} ms, overlaps {}",
+            m.faces.len(),
+            u.mesh.faces.len(),
+            u.net.pieces.len(),
+            u.overlaps
+        );
+    }
+}

@@ -125,8 +125,12 @@ pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outco
         start = end;
     }
     let mut best = best.expect("at least one restart");
-    if best.pieces > lower && !timed_out {
+    let exp = std::env::var("WF_EXP").unwrap_or_default();
+    if best.pieces > lower && !timed_out && !exp.contains("norepair") {
         best = super::repair::repair(prep, opts, &limits, best, &defects, lower);
+    }
+    if best.pieces > lower && !best.timed_out && !timed_out && !exp.contains("nolocal") {
+        best = super::local::improve(prep, opts.seed, &limits, best, &defects, lower);
     }
     best.timed_out |= timed_out;
     best

@@ -14,6 +14,7 @@ pub mod coplanar;
 pub mod dual;
 pub mod geom2;
 pub mod greedy;
+pub mod local;
 pub mod overlap;
 pub mod repair;
 pub mod split;
