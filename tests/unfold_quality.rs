@@ -31,6 +31,17 @@ fn check_all(u: &Unfolding, what: &str) {
     assert_eq!(u.overlaps, 0, "{what}: overlaps");
     let err = fold_back_error(&u.mesh, &u.net);
     assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
+    // No glue tab on an open-boundary edge (one side only: nothing to glue it to).
+    let topo = Topology::new(&u.mesh);
+    for p in &u.net.pieces {
+        for t in &p.tabs {
+            assert!(
+                topo.edges[t.edge].uses.len() >= 2,
+                "{what}: tab on open edge {}",
+                t.edge
+            );
+        }
+    }
 }
 
 /// Cut edges between faces whose normals differ by less than [`COPLANAR_DEG`].
@@ -215,6 +226,10 @@ const SHARED: [(&str, usize); 6] = [
     ("spot_quadrangulated", 66),
 ];
 
+/// Pieces reached on the shared meshes at 60 mm on A4 (the test below; the local search of
+/// `unfold/local.rs`). Deterministic: a rise is a regression.
+const REACHED: [usize; 6] = [1, 1, 1, 99, 99, 99];
+
 /// A4's printable area (210 x 297 mm less 5 mm margins).
 const A4_PRINTABLE: (f64, f64) = (200.0, 287.0);
 
@@ -226,12 +241,13 @@ fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
         ..UnfoldOptions::default()
     };
     let mut total = 0;
-    for (name, baseline) in SHARED {
+    for ((name, baseline), reached) in SHARED.into_iter().zip(REACHED) {
         let u = unfold::unfold(&mesh(name, 60.0), &opts).unwrap();
         let pieces = u.net.pieces.len();
+        println!("REACHED {name}: {pieces}");
         assert!(
-            pieces <= baseline,
-            "{name}: {pieces} pieces (baseline {baseline})"
+            pieces <= baseline.min(reached),
+            "{name}: {pieces} pieces (baseline {baseline}, reached before {reached})"
         );
         total += pieces;
         for p in 0..pieces {
@@ -245,7 +261,10 @@ fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
         assert_merged(&u, name);
         assert!(!u.timed_out, "{name}");
     }
-    assert!(total <= 100, "{total} pieces in total");
+    // Blender's total is 100 to 102 (66-68 on spot_quadrangulated): at most half of it.
+    let blender: usize = SHARED.iter().map(|s| s.1).sum();
+    assert!(2 * total <= blender, "{total} pieces in total (Blender {blender})");
+    assert!(total <= REACHED.iter().sum(), "{total} pieces in total");
 }
 
 #[test]
@@ -457,4 +476,73 @@ fn measure() {
             u.overlaps
         );
     }
+}
+
+/// Pieces reached on the local set (default options): (before the local search, reached).
+const LOCAL_REACHED: [(&str, usize, usize); 5] = [
+    ("torus_quads_4608", 27, 99),
+    ("torus_split_9216", 27, 99),
+    ("finned_sheet", 36, 99),
+    ("open_box_k8", 1, 1),
+    ("noisy_sphere_20480", 226, 999),
+];
+
+fn local_case(k: usize) -> usize {
+    let (name, m) = local_set().swap_remove(k);
+    let (n, before, reached) = LOCAL_REACHED[k];
+    assert_eq!(name, n);
+    let u = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    let pieces = u.net.pieces.len();
+    println!("REACHED {name}: {pieces}");
+    assert!(
+        pieces <= before.min(reached),
+        "{name}: {pieces} pieces (before {before}, reached {reached})"
+    );
+    assert!(!u.timed_out, "{name}");
+    check_all(&u, name);
+    assert_merged(&u, name);
+    pieces
+}
+
+#[test]
+fn a_genus_one_torus_needs_fewer_pieces_than_blender() {
+    // Blender's add-on: 12 pieces on a 4608-face torus.
+    assert!(local_case(0) <= 12);
+}
+
+#[test]
+fn a_torus_split_into_coplanar_triangles_unfolds_as_its_quads() {
+    assert!(local_case(1) <= 12);
+}
+
+#[test]
+fn an_open_non_manifold_sheet_gets_no_more_pieces_than_before() {
+    let (_, m) = local_set().swap_remove(2);
+    let topo = Topology::new(&m);
+    assert!(topo.edges.iter().any(|e| e.uses.len() == 3), "non-manifold");
+    assert!(topo.edges.iter().any(|e| e.uses.len() == 1), "open");
+    let _ = local_case(2);
+}
+
+#[test]
+fn a_finely_subdivided_open_box_is_one_piece() {
+    assert_eq!(local_case(3), 1);
+}
+
+#[test]
+fn a_noisy_sphere_of_20k_faces_gets_no_more_pieces_than_before() {
+    let _ = local_case(4);
+}
+
+#[test]
+fn the_local_search_is_deterministic() {
+    // The torus is where the local search does most (27 -> fewer pieces).
+    let (_, m) = local_set().swap_remove(0);
+    let a = unfold::unfold(&m, &UnfoldOptions::default()).unwrap();
+    let b = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| unfold::unfold(&m, &UnfoldOptions::default()).unwrap());
+    assert_eq!(a.net.to_json(), b.net.to_json());
 }

@@ -4,8 +4,8 @@
 //! islands are retried until no merge succeeds. Edges between coplanar neighbours
 //! ([`super::coplanar::COPLANAR_DEG`]) always come first. Restarts with other weightings
 //! (steepest-edge directions, flatness and length, random perturbation) run in parallel; then a
-//! repair phase ([`repair`]) rebuilds the neighbourhoods of the smallest pieces. The best fold
-//! set wins (fewest pieces, then fewest tab-less tight vertices, then compactness, then shortest
+//! local search ([`super::local`]) dissolves the smallest pieces into their neighbours. The best
+//! fold set wins (fewest pieces, then fewest tab-less tight vertices, then compactness, then shortest
 //! cut length). Deterministic for a given seed and restart count, unless the time limit stops
 //! the search (then [`Outcome::timed_out`] says so).
 
@@ -79,8 +79,8 @@ impl Limits {
     }
 }
 
-/// Runs the general search with the options' seed and restart budget, then the repair phase,
-/// stopping early at the deadline.
+/// Runs the general search with the options' seed and restart budget, then the local search
+/// ([`super::local`]), stopping early at the deadline.
 pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outcome {
     // Tabs stand up to their width outside a piece's outline, on every side.
     let limits = Limits {
@@ -125,11 +125,7 @@ pub fn search(prep: &Prepared, opts: &UnfoldOptions, deadline: Instant) -> Outco
         start = end;
     }
     let mut best = best.expect("at least one restart");
-    let exp = std::env::var("WF_EXP").unwrap_or_default();
-    if best.pieces > lower && !timed_out && !exp.contains("norepair") {
-        best = super::repair::repair(prep, opts, &limits, best, &defects, lower);
-    }
-    if best.pieces > lower && !best.timed_out && !timed_out && !exp.contains("nolocal") {
+    if best.pieces > lower && !timed_out {
         best = super::local::improve(prep, opts.seed, &limits, best, &defects, lower);
     }
     best.timed_out |= timed_out;

@@ -1,5 +1,5 @@
-//! Local search over cut sets after the greedy merge and the repair phase: the smallest pieces
-//! are dissolved into their neighbours face by face.
+//! Local search over cut sets after the greedy restarts: the smallest pieces are dissolved into
+//! their neighbours face by face.
 //!
 //! The state is a fold set with every piece laid out and indexed by its own overlap grid. A
 //! *peel* of piece `P` takes its faces in a random order and moves each one that has a dual edge
@@ -44,8 +44,12 @@ struct State<'a, 'm> {
     faces: Vec<Vec<usize>>,
     /// Placed polygon of every face (in its piece's frame).
     placed: Vec<Vec<DVec2>>,
-    /// Overlap grid of every piece slot.
+    /// Overlap grid of every piece slot. It may still hold faces that left the piece (queries
+    /// skip owners of other pieces; a face that comes back may then meet its old copy, which
+    /// can only refuse a move, never accept an overlap).
     grids: Vec<Grid>,
+    /// Faces that left each piece's grid since it was built.
+    stale: Vec<usize>,
     /// Convex hull of every piece (only with a largest piece).
     hulls: Vec<Vec<DVec2>>,
     folds_at: Vec<usize>,
@@ -98,6 +102,7 @@ impl<'a, 'm> State<'a, 'm> {
             piece,
             faces,
             placed,
+            stale: vec![0; grids.len()],
             grids,
             hulls,
             folds_at,
@@ -183,7 +188,7 @@ impl<'a, 'm> State<'a, 'm> {
                 if prep
                     .face_tris(h, &poly)
                     .into_iter()
-                    .any(|tri| self.grids[q].first_overlap(tri, |_| false).is_some())
+                    .any(|tri| self.grids[q].first_overlap(tri, |o| self.piece[o] != q).is_some())
                 {
                     clash = true;
                     break;
@@ -218,6 +223,7 @@ impl<'a, 'm> State<'a, 'm> {
             }
             self.faces[q].extend(list);
             self.grids[p] = Grid::new(self.cell, OVERLAP_EPS_MM);
+            self.stale[p] = 0;
             self.hulls[q] = hull;
             self.hulls[p] = Vec::new();
             self.fold[e] = true;
@@ -259,10 +265,12 @@ impl<'a, 'm> State<'a, 'm> {
             let d = prep.topo.face_edges[f].iter().filter(|&&e| self.fold[e]).count();
             rest_deg.insert(f, d);
         }
-        let mut progress = true;
-        while progress {
-            progress = false;
-            for &f in &order {
+        // A work list: a face is looked at again when a neighbour moved (it may now be a leaf,
+        // or have a new parent), so a peel costs O(|p|) attempts, not one pass per face.
+        let mut queue: std::collections::VecDeque<usize> =
+            order.iter().copied().filter(|f| rest_deg[f] <= 1).collect();
+        while let Some(f) = queue.pop_front() {
+            {
                 if moved.contains_key(&f) || rest_deg[&f] > 1 {
                     continue;
                 }
@@ -291,7 +299,7 @@ impl<'a, 'm> State<'a, 'm> {
                     let tris = prep.face_tris(f, &poly);
                     let tmp = temp.get(&q);
                     let clash = tris.iter().any(|&t| {
-                        self.grids[q].first_overlap(t, |_| false).is_some()
+                        self.grids[q].first_overlap(t, |o| self.piece[o] != q).is_some()
                             || tmp.is_some_and(|(gr, _)| gr.first_overlap(t, |_| false).is_some())
                     });
                     if clash {
@@ -323,7 +331,14 @@ impl<'a, 'm> State<'a, 'm> {
                             *d = d.saturating_sub(1);
                         }
                     }
-                    progress = true;
+                    for &e2 in &prep.topo.face_edges[f] {
+                        if let Some(h) = prep.topo.opposite(e2, f)
+                            && rest_deg.contains_key(&h)
+                            && !moved.contains_key(&h)
+                        {
+                            queue.push_back(h);
+                        }
+                    }
                     break;
                 }
             }
@@ -427,13 +442,18 @@ impl<'a, 'm> State<'a, 'm> {
                 self.hulls[q] = hull;
             }
         }
-        let mut grid = Grid::new(self.cell, OVERLAP_EPS_MM);
-        for &f in &rest {
-            for t in prep.face_tris(f, &self.placed[f]) {
-                grid.insert(f, t);
+        // The moved faces stay in p's grid, skipped by owner, until they outnumber the rest.
+        self.stale[p] += members.len() - rest.len();
+        if self.stale[p] > rest.len() {
+            let mut grid = Grid::new(self.cell, OVERLAP_EPS_MM);
+            for &f in &rest {
+                for t in prep.face_tris(f, &self.placed[f]) {
+                    grid.insert(f, t);
+                }
             }
+            self.grids[p] = grid;
+            self.stale[p] = 0;
         }
-        self.grids[p] = grid;
         if self.max_piece.is_some() {
             self.hulls[p] = convex_hull(&hull_points(&self.placed, &rest));
         }
@@ -474,7 +494,6 @@ pub fn improve(
         .max(1);
     let patience = PATIENCE_PER_PIECE * n0;
     let mut since = 0;
-    let mut stats = [0usize; 5];
     // Pieces on which nothing moved, until something next to them changes.
     let mut stuck = vec![false; st.faces.len()];
     let mut timed_out = false;
@@ -496,10 +515,8 @@ pub fn improve(
         alive.sort_by_key(|&p| (st.faces[p].len(), st.faces[p].iter().min().copied()));
         let p = alive[(rng.next_u64() as usize) % SMALLEST.min(alive.len())];
         since += 1;
-        stats[0] += 1;
         let before = st.faces[p].clone();
         if st.join(p) {
-            stats[1] += 1;
             since = 0;
             st.unstick(&before, &mut stuck);
             continue;
@@ -507,23 +524,16 @@ pub fn improve(
         match st.peel(p, &mut rng) {
             Some(d) => {
                 if d < 0 {
-                    stats[2] += 1;
                     since = 0;
-                } else {
-                    stats[3] += 1;
                 }
                 st.unstick(&before, &mut stuck);
             }
             None => {
-                stats[4] += 1;
                 stuck[p] = true;
             }
         }
     }
     let pieces = st.pieces();
-    if std::env::var("WF_EXP").unwrap_or_default().contains("stats") {
-        eprintln!("LOCAL faces {} pieces {n0} -> {pieces} steps {steps} stats {stats:?}", prep.mesh.faces.len());
-    }
     let cut_length = prep
         .topo
         .edges

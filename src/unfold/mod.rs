@@ -4,6 +4,7 @@
 //! - [`dual`]: the face-adjacency graph (petgraph).
 //! - [`overlap`]: the overlap test and its broad phase.
 //! - [`greedy`]: the general search for any mesh (island merging in weighted order, restarts).
+//! - [`local`]: the local search over cut sets that follows it (peeling the smallest pieces).
 //! - [`tile_net`]: the constructive strategy for congruent woven tiles.
 //! - [`tabs`]: glue tabs on cut edges.
 //! - [`Prepared`]: per-face data every strategy shares; [`Prepared::net`] turns a fold set into
@@ -16,7 +17,6 @@ pub mod geom2;
 pub mod greedy;
 pub mod local;
 pub mod overlap;
-pub mod repair;
 pub mod split;
 pub mod tabs;
 pub mod tile_net;
