@@ -261,10 +261,31 @@ fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
         assert_merged(&u, name);
         assert!(!u.timed_out, "{name}");
     }
+    assert!(total <= REACHED.iter().sum(), "{total} pieces in total");
+}
+
+/// Pieces reached on the shared meshes at 150 mm without a piece limit, the setting of the
+/// Blender baseline (SOURCES.md, docs/unfolding.md).
+const REACHED_150: [usize; 6] = [1, 1, 1, 99, 99, 99];
+
+#[test]
+fn shared_meshes_need_at_most_half_of_blenders_pieces() {
+    let mut total = 0;
+    for ((name, baseline), reached) in SHARED.into_iter().zip(REACHED_150) {
+        let u = unfold::unfold(&mesh(name, 150.0), &UnfoldOptions::default()).unwrap();
+        let pieces = u.net.pieces.len();
+        println!("REACHED_150 {name}: {pieces}");
+        assert!(
+            pieces <= baseline.min(reached),
+            "{name}: {pieces} pieces (baseline {baseline}, reached before {reached})"
+        );
+        assert!(!u.timed_out, "{name}");
+        total += pieces;
+    }
     // Blender's total is 100 to 102 (66-68 on spot_quadrangulated): at most half of it.
     let blender: usize = SHARED.iter().map(|s| s.1).sum();
     assert!(2 * total <= blender, "{total} pieces in total (Blender {blender})");
-    assert!(total <= REACHED.iter().sum(), "{total} pieces in total");
+    assert!(total <= REACHED_150.iter().sum(), "{total} pieces in total");
 }
 
 #[test]

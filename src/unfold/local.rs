@@ -44,12 +44,8 @@ struct State<'a, 'm> {
     faces: Vec<Vec<usize>>,
     /// Placed polygon of every face (in its piece's frame).
     placed: Vec<Vec<DVec2>>,
-    /// Overlap grid of every piece slot. It may still hold faces that left the piece (queries
-    /// skip owners of other pieces; a face that comes back may then meet its old copy, which
-    /// can only refuse a move, never accept an overlap).
+    /// Overlap grid of every piece slot.
     grids: Vec<Grid>,
-    /// Faces that left each piece's grid since it was built.
-    stale: Vec<usize>,
     /// Convex hull of every piece (only with a largest piece).
     hulls: Vec<Vec<DVec2>>,
     folds_at: Vec<usize>,
@@ -102,7 +98,6 @@ impl<'a, 'm> State<'a, 'm> {
             piece,
             faces,
             placed,
-            stale: vec![0; grids.len()],
             grids,
             hulls,
             folds_at,
@@ -188,7 +183,7 @@ impl<'a, 'm> State<'a, 'm> {
                 if prep
                     .face_tris(h, &poly)
                     .into_iter()
-                    .any(|tri| self.grids[q].first_overlap(tri, |o| self.piece[o] != q).is_some())
+                    .any(|tri| self.grids[q].first_overlap(tri, |_| false).is_some())
                 {
                     clash = true;
                     break;
@@ -223,7 +218,6 @@ impl<'a, 'm> State<'a, 'm> {
             }
             self.faces[q].extend(list);
             self.grids[p] = Grid::new(self.cell, OVERLAP_EPS_MM);
-            self.stale[p] = 0;
             self.hulls[q] = hull;
             self.hulls[p] = Vec::new();
             self.fold[e] = true;
@@ -265,12 +259,10 @@ impl<'a, 'm> State<'a, 'm> {
             let d = prep.topo.face_edges[f].iter().filter(|&&e| self.fold[e]).count();
             rest_deg.insert(f, d);
         }
-        // A work list: a face is looked at again when a neighbour moved (it may now be a leaf,
-        // or have a new parent), so a peel costs O(|p|) attempts, not one pass per face.
-        let mut queue: std::collections::VecDeque<usize> =
-            order.iter().copied().filter(|f| rest_deg[f] <= 1).collect();
-        while let Some(f) = queue.pop_front() {
-            {
+        let mut progress = true;
+        while progress {
+            progress = false;
+            for &f in &order {
                 if moved.contains_key(&f) || rest_deg[&f] > 1 {
                     continue;
                 }
@@ -299,7 +291,7 @@ impl<'a, 'm> State<'a, 'm> {
                     let tris = prep.face_tris(f, &poly);
                     let tmp = temp.get(&q);
                     let clash = tris.iter().any(|&t| {
-                        self.grids[q].first_overlap(t, |o| self.piece[o] != q).is_some()
+                        self.grids[q].first_overlap(t, |_| false).is_some()
                             || tmp.is_some_and(|(gr, _)| gr.first_overlap(t, |_| false).is_some())
                     });
                     if clash {
@@ -331,14 +323,7 @@ impl<'a, 'm> State<'a, 'm> {
                             *d = d.saturating_sub(1);
                         }
                     }
-                    for &e2 in &prep.topo.face_edges[f] {
-                        if let Some(h) = prep.topo.opposite(e2, f)
-                            && rest_deg.contains_key(&h)
-                            && !moved.contains_key(&h)
-                        {
-                            queue.push_back(h);
-                        }
-                    }
+                    progress = true;
                     break;
                 }
             }
@@ -442,18 +427,13 @@ impl<'a, 'm> State<'a, 'm> {
                 self.hulls[q] = hull;
             }
         }
-        // The moved faces stay in p's grid, skipped by owner, until they outnumber the rest.
-        self.stale[p] += members.len() - rest.len();
-        if self.stale[p] > rest.len() {
-            let mut grid = Grid::new(self.cell, OVERLAP_EPS_MM);
-            for &f in &rest {
-                for t in prep.face_tris(f, &self.placed[f]) {
-                    grid.insert(f, t);
-                }
+        let mut grid = Grid::new(self.cell, OVERLAP_EPS_MM);
+        for &f in &rest {
+            for t in prep.face_tris(f, &self.placed[f]) {
+                grid.insert(f, t);
             }
-            self.grids[p] = grid;
-            self.stale[p] = 0;
         }
+        self.grids[p] = grid;
         if self.max_piece.is_some() {
             self.hulls[p] = convex_hull(&hull_points(&self.placed, &rest));
         }
