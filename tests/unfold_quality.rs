@@ -228,7 +228,7 @@ const SHARED: [(&str, usize); 6] = [
 
 /// Pieces reached on the shared meshes at 60 mm on A4 (the test below; the local search of
 /// `unfold/local.rs`). Deterministic: a rise is a regression.
-const REACHED: [usize; 6] = [1, 1, 1, 99, 99, 99];
+const REACHED: [usize; 6] = [1, 1, 1, 2, 2, 44];
 
 /// A4's printable area (210 x 297 mm less 5 mm margins).
 const A4_PRINTABLE: (f64, f64) = (200.0, 287.0);
@@ -266,7 +266,7 @@ fn shared_meshes_fit_the_sheet_within_the_baseline_pieces() {
 
 /// Pieces reached on the shared meshes at 150 mm without a piece limit, the setting of the
 /// Blender baseline (SOURCES.md, docs/unfolding.md).
-const REACHED_150: [usize; 6] = [1, 1, 1, 99, 99, 99];
+const REACHED_150: [usize; 6] = [1, 1, 1, 2, 2, 37];
 
 #[test]
 fn shared_meshes_need_at_most_half_of_blenders_pieces() {
@@ -284,7 +284,10 @@ fn shared_meshes_need_at_most_half_of_blenders_pieces() {
     }
     // Blender's total is 100 to 102 (66-68 on spot_quadrangulated): at most half of it.
     let blender: usize = SHARED.iter().map(|s| s.1).sum();
-    assert!(2 * total <= blender, "{total} pieces in total (Blender {blender})");
+    assert!(
+        2 * total <= blender,
+        "{total} pieces in total (Blender {blender})"
+    );
     assert!(total <= REACHED_150.iter().sum(), "{total} pieces in total");
 }
 
@@ -501,11 +504,11 @@ fn measure() {
 
 /// Pieces reached on the local set (default options): (before the local search, reached).
 const LOCAL_REACHED: [(&str, usize, usize); 5] = [
-    ("torus_quads_4608", 27, 99),
-    ("torus_split_9216", 27, 99),
-    ("finned_sheet", 36, 99),
+    ("torus_quads_4608", 27, 11),
+    ("torus_split_9216", 27, 11),
+    ("finned_sheet", 36, 27),
     ("open_box_k8", 1, 1),
-    ("noisy_sphere_20480", 226, 999),
+    ("noisy_sphere_20480", 226, 158),
 ];
 
 fn local_case(k: usize) -> usize {

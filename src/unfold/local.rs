@@ -256,7 +256,10 @@ impl<'a, 'm> State<'a, 'm> {
         // so what is left of p stays one piece.
         let mut rest_deg: HashMap<usize, usize> = HashMap::new();
         for &f in &members {
-            let d = prep.topo.face_edges[f].iter().filter(|&&e| self.fold[e]).count();
+            let d = prep.topo.face_edges[f]
+                .iter()
+                .filter(|&&e| self.fold[e])
+                .count();
             rest_deg.insert(f, d);
         }
         let mut progress = true;
