@@ -34,6 +34,9 @@ pub const STEPS_PER_FACE: f64 = 0.5;
 /// Peels without any improvement (fewer pieces) after which the search stops.
 pub const PATIENCE_PER_PIECE: usize = 20;
 
+/// Where a peeled face goes: (new piece, placed polygon, parent edge).
+type Move = (usize, Vec<DVec2>, usize);
+
 /// The search state: a fold set with every piece laid out.
 struct State<'a, 'm> {
     prep: &'a Prepared<'m>,
@@ -236,7 +239,7 @@ impl<'a, 'm> State<'a, 'm> {
         let mut order = members.clone();
         shuffle(&mut order, rng);
         // Face -> (new piece, placed polygon, parent edge).
-        let mut moved: HashMap<usize, (usize, Vec<DVec2>, usize)> = HashMap::new();
+        let mut moved: HashMap<usize, Move> = HashMap::new();
         let mut temp: BTreeMap<usize, (Grid, Vec<DVec2>)> = BTreeMap::new();
         // Fold changes at vertices: every fold inside p counts as cut until re-folded.
         let mut delta: HashMap<usize, isize> = HashMap::new();
@@ -415,7 +418,7 @@ impl<'a, 'm> State<'a, 'm> {
         for (&x, &d) in &folds_at {
             self.folds_at[x] = (self.folds_at[x] as isize + d) as usize;
         }
-        let mut moved: Vec<(usize, (usize, Vec<DVec2>, usize))> = moved.into_iter().collect();
+        let mut moved: Vec<(usize, Move)> = moved.into_iter().collect();
         moved.sort_unstable_by_key(|m| m.0);
         for (f, (q, poly, _)) in moved {
             for t in prep.face_tris(f, &poly) {
