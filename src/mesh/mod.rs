@@ -9,6 +9,7 @@
 pub mod check;
 pub mod metrics;
 pub mod obj;
+pub mod planar;
 pub mod stl;
 pub mod topology;
 

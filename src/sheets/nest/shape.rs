@@ -8,11 +8,11 @@
 
 use super::raster::Bitmap;
 use super::{NestError, Part};
-use crate::mesh::stl::triangulate_face;
+use crate::mesh::planar::triangulate_loop;
 use crate::unfold::geom2::centroid;
 use crate::unfold::geom2::{convex_hull, signed_area2};
 use crate::unfold::overlap::{OVERLAP_EPS_MM, Tri, ccw};
-use glam::{DVec2, DVec3};
+use glam::DVec2;
 use i_overlay::mesh::float::outline::offset::OutlineOffset;
 use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -96,8 +96,7 @@ pub fn prepare(part: &Part, spacing_mm: f64, free_rotation: bool) -> Result<Prep
     } else {
         outline.clone()
     };
-    let pts3: Vec<DVec3> = envelope.iter().map(|p| p.extend(0.0)).collect();
-    let tris = triangulate_face(&pts3);
+    let tris = triangulate_loop(&envelope);
     let angles = rotations(&outline, free_rotation, FREE_ANGLES);
     Ok(Prepared {
         area: a2.abs() / 2.0,
