@@ -22,7 +22,8 @@
 //! - [`assembly`]: the assembly instructions (`assembly.pdf`: cover, folding, pattern map,
 //!   steps, magnets), a consumer of weave layouts, nets and sheets, drawn with [`render`].
 //! - [`render`]: every picture the tool draws (placed tiles with hidden surfaces removed,
-//!   the documentation figures), as SVG, PNG and PDF.
+//!   the documentation figures, net previews, the loft's layer preview), as SVG, PNG and
+//!   PDF. It consumes the stages above it and none of them imports it.
 //!
 //! ## Conventions (units, orientation, tolerances)
 //!
@@ -46,7 +47,6 @@ pub mod mesh;
 pub mod net;
 pub mod output;
 pub mod params;
-pub mod preview;
 pub mod render;
 pub mod sheets;
 pub mod text;
@@ -57,6 +57,8 @@ pub mod weave;
 
 /// The documentation figures live in [`render::figures`]; this is their earlier path.
 pub use render::figures;
+/// The net preview lives in [`render::net`]; this is its earlier path.
+pub use render::net as preview;
 
 pub use curve::BoundaryCurve;
 pub use mesh::Mesh;

@@ -189,7 +189,7 @@ pub fn make(req: &LoftRequest, out: &mut KitWriter) -> Result<serde_json::Value,
     add(
         out,
         "layers-preview.svg".into(),
-        loft::render::preview_svg(&loft).into_bytes(),
+        wovenfold::render::loft::preview_svg(&loft).into_bytes(),
     );
     let tiles = tile_files(&loft, &req.formats)?;
     let mut tiles_json = Vec::new();

@@ -11,7 +11,6 @@
 //! that the slice below it carries (every slice carries its upper neighbours' outlines).
 
 use super::Loft;
-use super::render::{note_path, note_text, page};
 use super::union::{self, Polygon};
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
 use crate::sheets::kerf::{self, Outline};
@@ -406,7 +405,7 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
         loft.params.layers
     );
     let mut pages: Vec<Drawing> = (0..nesting.sheets)
-        .map(|_| page(sheet.width_mm, sheet.height_mm, &title, &profile.name))
+        .map(|_| Drawing::blank(sheet.width_mm, sheet.height_mm, &title, &profile.name))
         .collect();
     for (pl, (s, c)) in nesting.placed.iter().zip(slices.iter().zip(&cuts)) {
         let d = &mut pages[pl.sheet];
@@ -442,9 +441,10 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
     }
     let sheets_n = pages.len();
     for (i, d) in pages.iter_mut().enumerate() {
-        d.texts.push(note_text(
+        d.texts.push(TextItem::note(
             DVec2::new(margin, 0.6 * margin.max(5.0)),
             3.0,
+            Anchor::Start,
             &format!(
                 "{title}; sheet {} of {sheets_n}; {} board {} mm, kerf {} mm; labels etched on \
                  the face that goes UP",
@@ -528,7 +528,12 @@ pub fn make_kit(loft: &Loft, o: &KitOptions) -> Result<LoftKit, LoftKitError> {
 
 /// Writes one line of text at `y` and moves `y` down.
 fn put(d: &mut Drawing, y: &mut f64, size: f64, text: &str) {
-    d.texts.push(note_text(DVec2::new(15.0, *y), size, text));
+    d.texts.push(TextItem::note(
+        DVec2::new(15.0, *y),
+        size,
+        Anchor::Start,
+        text,
+    ));
     *y += size * 1.45;
 }
 
@@ -537,7 +542,7 @@ fn put(d: &mut Drawing, y: &mut f64, size: f64, text: &str) {
 fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f64) -> Drawing {
     let p = &loft.params;
     let (w, h) = (210.0, 297.0);
-    let mut d = page(w, h, "wovenfold loft: stacking guide", "print");
+    let mut d = Drawing::blank(w, h, "wovenfold loft: stacking guide", "print");
     let mut y = 18.0;
     put(&mut d, &mut y, 6.0, "Stacking guide");
     put(
@@ -598,12 +603,12 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
             dash_mm: 2.0,
             gap_mm: 1.5,
         },
-        ..note_path(sq, true)
+        ..PathItem::note(sq, true)
     });
     let mm = p.mm();
     for (ti, line) in loft.lines.iter().enumerate() {
         for poly in &loft.layers[0].tiles[ti] {
-            d.paths.push(note_path(
+            d.paths.push(PathItem::note(
                 poly.outer.iter().map(|&q| at(q * mm)).collect(),
                 true,
             ));
@@ -611,11 +616,16 @@ fn guide_page(loft: &Loft, rods: &[Rods], slices: &[Slice], o: &KitOptions, t: f
         let c = at(line.centre * mm);
         d.texts.push(TextItem {
             anchor: Anchor::Middle,
-            ..note_text(c + DVec2::new(0.0, 4.0), 2.6, &format!("T{}", ti + 1))
+            ..TextItem::note(
+                c + DVec2::new(0.0, 4.0),
+                2.6,
+                Anchor::Start,
+                &format!("T{}", ti + 1),
+            )
         });
         if let Some(r) = rods[ti].at {
             for q in r {
-                d.paths.push(note_path(
+                d.paths.push(PathItem::note(
                     circle(at(q), (0.5 * o.rod_mm * k).max(0.6)),
                     true,
                 ));

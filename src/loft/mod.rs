@@ -13,7 +13,10 @@
 //! - [`union`]: each line's polygon on a layer (i_overlay union of its cells).
 //! - [`extrude`]: closed shells of slices; [`Loft::tile_mesh`] stacks them into a tile.
 //! - [`kit`]: slices cut from sheets (labels, registration holes, nesting, stacking guide).
-//! - [`json`]: `layers.json`; [`render`]: the preview and guide drawings.
+//! - [`json`]: writes `layers.json`.
+//!
+//! The layer preview picture is drawn by [`crate::render::loft`] (render consumes the loft,
+//! never the other way round); the stacking guide page is part of the cut kit ([`kit`]).
 //!
 //! ## Frames
 //! The thesis frame (x, y, z) has y up; layers lie in the (x, z) plane from y = 1 (top) to
@@ -26,7 +29,6 @@ pub mod json;
 pub mod kit;
 pub mod lines;
 pub mod params;
-pub mod render;
 pub mod union;
 pub mod voronoi;
 

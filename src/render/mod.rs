@@ -1,5 +1,6 @@
 //! Every picture the tool draws: placed tiles seen from a chosen direction with hidden
-//! surfaces removed, the documentation figures, and the pictures of the assembly sheets.
+//! surfaces removed, the documentation figures, the pictures of the assembly sheets, the net
+//! previews and the loft's layer preview.
 //!
 //! Data flow:
 //!
@@ -21,6 +22,12 @@
 //!   arrows built as lyon paths and flattened with [`shapes::TOLERANCE_MM`].
 //! - [`svg`], [`png`], [`pdf`]: the writers (svg crate; resvg; printpdf operations).
 //! - [`figures`]: the documentation figures (strip view, tile views).
+//! - [`net`]: the quick-look SVG of a net (`net-preview.svg`, `nets/*-preview.svg`), laid out
+//!   by the sheets' nester; [`loft`]: the loft's layer preview (`layers-preview.svg`).
+//!
+//! Layering: `render` imports the stages it draws (mesh, tile, weave, net, unfold, sheets,
+//! loft); none of them imports `render`. Its consumers are `assembly` (the assembly sheets)
+//! and the CLI.
 //!
 //! Units: mm on the canvas, y pointing down (the SVG convention); the PDF writer flips y and
 //! converts to points (1 pt = 25.4/72 mm). Every writer is deterministic: fixed decimals, a
@@ -30,6 +37,8 @@ pub mod bsp;
 pub mod canvas;
 pub mod figures;
 pub mod load;
+pub mod loft;
+pub mod net;
 pub mod paint;
 pub mod pdf;
 pub mod picture;

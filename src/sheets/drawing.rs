@@ -105,6 +105,17 @@ impl PathItem {
             part: None,
         }
     }
+
+    /// A solid, unfilled path on the annotation layer (never cut) that belongs to no part.
+    pub fn note(points: Vec<DVec2>, closed: bool) -> Self {
+        Self::sheet(
+            Operation::Annotation,
+            points,
+            closed,
+            false,
+            LineStyle::Solid,
+        )
+    }
 }
 
 /// Horizontal anchoring of a text.
@@ -165,4 +176,18 @@ pub struct Drawing {
     pub paths: Vec<PathItem>,
     /// Texts, in drawing order.
     pub texts: Vec<TextItem>,
+}
+
+impl Drawing {
+    /// An empty sheet of `width_mm` x `height_mm` with its title and colour profile.
+    pub fn blank(width_mm: f64, height_mm: f64, title: &str, profile: &str) -> Self {
+        Self {
+            width_mm,
+            height_mm,
+            title: title.to_string(),
+            profile: profile.to_string(),
+            paths: Vec::new(),
+            texts: Vec::new(),
+        }
+    }
 }

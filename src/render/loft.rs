@@ -1,12 +1,11 @@
-//! The loft's pictures: the layer preview (`layers-preview.svg`: a few layers side by side,
-//! every line's polygons in its own colour, the control lines on top) and the stacking guide
-//! page (a [`Drawing`] for the PDF and SVG writers).
+//! The loft's picture: the layer preview (`layers-preview.svg`: a few layers side by side,
+//! every line's polygons in its own colour, the control lines on top). The stacking guide
+//! page is a cut-kit drawing and lives with the kit ([`crate::loft::kit`]).
 //!
 //! Layers are drawn as seen from above: x to the right, z down the page (the thesis frame
 //! seen from +y; the mesh frame's X right, Y up).
 
-use super::{Loft, lines};
-use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
+use crate::loft::{Loft, lines};
 use crate::sheets::svg::num;
 use glam::DVec2;
 use std::fmt::Write as _;
@@ -143,32 +142,4 @@ pub fn preview_svg(loft: &Loft) -> String {
     );
     s.push_str("</svg>\n");
     s
-}
-
-/// A path on the annotation layer (never cut).
-pub fn note_path(points: Vec<DVec2>, closed: bool) -> PathItem {
-    PathItem::sheet(
-        Operation::Annotation,
-        points,
-        closed,
-        false,
-        LineStyle::Solid,
-    )
-}
-
-/// A text on the annotation layer.
-pub fn note_text(pos: DVec2, size_mm: f64, text: &str) -> TextItem {
-    TextItem::note(pos, size_mm, Anchor::Start, text)
-}
-
-/// An empty page.
-pub fn page(w: f64, h: f64, title: &str, profile: &str) -> Drawing {
-    Drawing {
-        width_mm: w,
-        height_mm: h,
-        title: title.to_string(),
-        profile: profile.to_string(),
-        paths: Vec::new(),
-        texts: Vec::new(),
-    }
 }
