@@ -4,6 +4,9 @@
 //! share (recomputed here from each tile's own faces), inside its tile, flush, along the face
 //! normal; and bad input.
 
+mod common;
+
+use common::weave::sample_weave;
 use glam::{DMat3, DVec2, DVec3};
 use wovenfold::job::Job;
 use wovenfold::magnets::contact::{faces_in_plane, region_of};
@@ -27,18 +30,6 @@ fn weave_ab(a: f64, b: f64, cell: f64, pattern: &str, layout: &str, cells: &str)
     let mut params = TileParams::unit(a, b).unwrap();
     params.size_mm = cell;
     let tile = Tile::new(&params).unwrap();
-    build(&spec, &tile, &NoProgress).unwrap()
-}
-
-fn sample(name: &str) -> Weave {
-    let path = format!("samples/{name}");
-    let job = Job::load(std::path::Path::new(&path)).unwrap();
-    let params = job.tile_params().unwrap();
-    let tile = Tile::new(&params).unwrap();
-    let section = job.weave.clone().unwrap();
-    let read = |n: &str| std::fs::read_to_string(job.resolve(n)).map_err(|e| e.to_string());
-    let spec =
-        WeaveSpec::from_request(&section.request(), "weave.", params.size_mm, &read).unwrap();
     build(&spec, &tile, &NoProgress).unwrap()
 }
 
@@ -126,7 +117,7 @@ fn polarity_enumeration_on_every_sample_layout() {
     let names = weave_samples();
     assert!(names.len() >= 5, "{names:?}");
     for name in names {
-        let w = sample(&name);
+        let w = sample_weave(&name);
         let p = plan(&w, &MagnetSpec::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(p.contacts.len(), expected_contacts(&w), "{name}");
         // The enumeration reads the file as a third party would.
@@ -168,7 +159,7 @@ fn polarity_enumeration_on_every_sample_layout() {
 
 #[test]
 fn one_magnet_per_face_fails_on_a_plain_slab() {
-    let w = sample("plain-slab.toml");
+    let w = sample_weave("plain-slab.toml");
     let p = plan_with_rule(&w, &MagnetSpec::default(), Rule::Single).unwrap();
     let c = verify::check(&poles_of(&w, &p), 2.0);
     assert_eq!(c.pairs.len(), expected_contacts(&w));
@@ -180,7 +171,7 @@ fn one_magnet_per_face_fails_on_a_plain_slab() {
 
 #[test]
 fn pair_without_swapped_poles_fails_on_a_twill_and_passes_on_plain() {
-    let twill = sample("twill-slab.toml");
+    let twill = sample_weave("twill-slab.toml");
     let p = plan_with_rule(&twill, &MagnetSpec::default(), Rule::PairNoSwap).unwrap();
     let c = verify::check(&poles_of(&twill, &p), 2.0);
     assert_eq!(c.pairs.len(), 2 * expected_contacts(&twill));
@@ -193,7 +184,7 @@ fn pair_without_swapped_poles_fails_on_a_twill_and_passes_on_plain() {
         .count();
     assert!(same > 0);
     assert_eq!(c.repelling.len(), 2 * same);
-    let plain = sample("plain-slab.toml");
+    let plain = sample_weave("plain-slab.toml");
     let p = plan_with_rule(&plain, &MagnetSpec::default(), Rule::PairNoSwap).unwrap();
     let c = verify::check(&poles_of(&plain, &p), 2.0);
     assert_eq!(c.pairs.len(), 2 * expected_contacts(&plain));
@@ -214,7 +205,7 @@ fn own_region(mesh: &wovenfold::Mesh, frame: &Frame, outward: DVec3) -> plane::R
 #[test]
 fn every_magnet_lies_in_the_shared_region_with_its_margin_on_both_tiles() {
     for name in weave_samples() {
-        let w = sample(&name);
+        let w = sample_weave(&name);
         let spec = MagnetSpec::default();
         let p = plan(&w, &spec).unwrap();
         let r = spec.diameter_mm / 2.0;
@@ -264,7 +255,7 @@ fn every_magnet_lies_in_the_shared_region_with_its_margin_on_both_tiles() {
 
 #[test]
 fn pairs_sit_on_the_thickness_axis_at_plus_and_minus_d() {
-    let w = sample("twill-slab.toml");
+    let w = sample_weave("twill-slab.toml");
     let p = plan(&w, &MagnetSpec::default()).unwrap();
     let cell = w.cell_mm;
     for m in &p.magnets {
@@ -291,7 +282,7 @@ fn pairs_sit_on_the_thickness_axis_at_plus_and_minus_d() {
 
 #[test]
 fn magnets_too_big_say_the_largest_size_that_fits() {
-    let w = sample("plain-slab.toml");
+    let w = sample_weave("plain-slab.toml");
     let spec = MagnetSpec {
         diameter_mm: 20.0,
         ..MagnetSpec::default()

@@ -5,41 +5,21 @@
 mod common;
 
 use common::net_check::*;
+use common::shared_mesh;
 use std::path::Path;
+use wovenfold::Scheme;
 use wovenfold::mesh::obj::read_obj;
 use wovenfold::unfold::{self, Strategy, UnfoldOptions, Unfolding};
-use wovenfold::{Scheme, Smoothing, Tile, TileParams};
-
-/// Largest intersection area (mm^2) the clipping check accepts between two shapes: contact is
-/// judged with a 1e-6 mm depth tolerance (unfold::overlap::OVERLAP_EPS_MM), so a touching pair
-/// may share a sliver up to that deep along an edge of up to 100 mm, and i_overlay snaps to a
-/// grid of about 5e-7 mm. Anything larger is a real overlap.
-const MAX_SLIVER_MM2: f64 = 1e-4;
 
 /// Shared meshes are scaled so that their largest side is this long (mm).
 const MESH_SIZE_MM: f64 = 150.0;
 
-fn check_all(u: &Unfolding, what: &str) {
-    assert_isometric(&u.mesh, &u.net, 1e-9);
-    assert_forest(&u.mesh, &u.net);
-    assert_saddle_rule(&u.mesh, &u.net);
-    let missing = assert_cuts(&u.mesh, &u.net);
-    assert_eq!(
-        missing,
-        u.tabs.missing + u.tabs.short,
-        "{what}: missing tabs reported"
-    );
-    let area = max_overlap_area(&u.net);
-    assert!(area < MAX_SLIVER_MM2, "{what}: overlap area {area:e} mm^2");
-    assert_eq!(u.overlaps, 0, "{what}: overlaps");
-    let err = fold_back_error(&u.mesh, &u.net);
-    assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
-}
-
 fn tile_unfolding(a: f64, b: f64, scheme: Scheme, n: u32) -> Unfolding {
-    let p = TileParams::new(a, b, Smoothing::new(scheme, n).unwrap(), 50.0).unwrap();
-    let t = Tile::new(&p).unwrap();
-    unfold::unfold(&t.scaled(), &UnfoldOptions::default()).unwrap()
+    unfold::unfold(
+        &common::tile(a, b, scheme, n).scaled(),
+        &UnfoldOptions::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -65,7 +45,7 @@ fn tiles_unfold_into_one_checked_piece() {
             let u = tile_unfolding(a, b, scheme, n);
             assert_eq!(u.strategy, Strategy::Tile, "{what}");
             assert_eq!(u.net.pieces.len(), 1, "{what}");
-            check_all(&u, &what);
+            check_net(&u, &what);
             let hinge = u.net.min_hinge().unwrap();
             assert!(hinge >= 3.0, "{what}: weakest hinge {hinge} mm");
         }
@@ -75,7 +55,7 @@ fn tiles_unfold_into_one_checked_piece() {
 #[test]
 fn default_tile_net_has_all_tabs() {
     let u = tile_unfolding(0.8, 0.5, Scheme::Limit, 0);
-    check_all(&u, "default");
+    check_net(&u, "default");
     assert_eq!(u.tabs.missing, 0);
     // 13 faces, one piece: 12 folds; every other edge is cut and has one tab.
     assert_eq!(u.net.folds.len(), u.mesh.faces.len() - 1);
@@ -92,12 +72,6 @@ fn same_seed_same_net() {
     assert_eq!(a.net.to_json(), b.net.to_json());
 }
 
-fn mesh(name: &str) -> wovenfold::Mesh {
-    let m = read_obj(Path::new(&format!("../shared/meshes/{name}.obj"))).unwrap();
-    let (lo, hi) = m.bounds().unwrap();
-    m.scaled(MESH_SIZE_MM / (hi - lo).max_element())
-}
-
 /// Piece counts of the baseline unfolder (SOURCES.md): ours must not be worse.
 #[test]
 fn shared_meshes_beat_the_baseline() {
@@ -109,14 +83,15 @@ fn shared_meshes_beat_the_baseline() {
         ("fuze", 15),
         ("spot_quadrangulated", 66),
     ] {
-        let u = unfold::unfold(&mesh(name), &UnfoldOptions::default()).unwrap();
+        let u =
+            unfold::unfold(&shared_mesh(name, MESH_SIZE_MM), &UnfoldOptions::default()).unwrap();
         assert_eq!(u.strategy, Strategy::General);
         assert!(
             u.net.pieces.len() <= baseline,
             "{name}: {} pieces",
             u.net.pieces.len()
         );
-        check_all(&u, name);
+        check_net(&u, name);
     }
 }
 
@@ -149,7 +124,7 @@ fn bad_meshes_are_errors_not_panics() {
     .unwrap();
     let u = unfold::unfold(&open, &UnfoldOptions::default()).unwrap();
     assert_eq!(u.net.pieces.iter().map(|p| p.faces.len()).sum::<usize>(), 5);
-    check_all(&u, "open box");
+    check_net(&u, "open box");
     // A non-manifold mesh (two faces glued to one edge of a third) unfolds too.
     let nm = read_obj_str(
         "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 -10 0\nv 0 0 10\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",

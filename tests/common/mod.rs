@@ -5,9 +5,14 @@
 //!   (sum of the signed solid angles of its fan-triangulated faces over 4 pi): 1 inside an
 //!   outward-oriented closed mesh, 0 outside, 1/2 on a face.
 //! - [`tile`]: a unit-cell tile at the default size from (a, b, scheme, rounds).
+//! - [`shared_mesh`]: a mesh of `../shared/meshes/` scaled to a given largest side.
+//! - [`net_check`]: independent checks of a net against its mesh ([`net_check::check_net`]
+//!   runs them all on an unfolding).
+//! - [`weave`]: a sample job's weave ([`weave::sample_weave`]).
 #![allow(dead_code)] // each test file uses its own subset
 
 pub mod net_check;
+pub mod weave;
 
 use glam::DVec3;
 use wovenfold::mesh::Mesh;
@@ -39,6 +44,16 @@ pub fn tile(a: f64, b: f64, scheme: Scheme, rounds: u32) -> Tile {
     let smoothing = Smoothing::new(scheme, rounds).expect("valid smoothing");
     let params = TileParams::new(a, b, smoothing, 50.0).expect("valid parameters");
     Tile::new(&params).unwrap_or_else(|e| panic!("a={a} b={b} {scheme} x{rounds}: {e}"))
+}
+
+/// The shared mesh `../shared/meshes/NAME.obj`, scaled about the origin so that the largest
+/// side of its bounding box is `size_mm`.
+#[track_caller]
+pub fn shared_mesh(name: &str, size_mm: f64) -> Mesh {
+    let path = format!("../shared/meshes/{name}.obj");
+    let m = wovenfold::mesh::obj::read_obj(std::path::Path::new(&path)).unwrap();
+    let (lo, hi) = m.bounds().unwrap();
+    m.scaled(size_mm / (hi - lo).max_element())
 }
 
 /// Signed solid angle of the triangle (a, b, c) seen from the origin (Van Oosterom and

@@ -9,6 +9,34 @@ use i_overlay::i_shape::float::area::Area;
 use std::collections::{HashMap, HashSet};
 use wovenfold::mesh::{Mesh, Topology};
 use wovenfold::net::{FoldKind, Net};
+use wovenfold::unfold::Unfolding;
+
+/// Largest intersection area (mm^2) the clipping check accepts between two shapes: contact is
+/// judged with a 1e-6 mm depth tolerance (unfold::overlap::OVERLAP_EPS_MM), so a touching pair
+/// may share a sliver up to that deep along an edge of up to 100 mm, and i_overlay snaps to a
+/// grid of about 5e-7 mm. Anything larger is a real overlap.
+pub const MAX_SLIVER_MM2: f64 = 1e-4;
+
+/// Runs every check of this module on an unfolding: isometric faces (1e-9), a forest of
+/// folds, the saddle rule, paired cuts whose tab count matches the report, no overlap beyond
+/// [`MAX_SLIVER_MM2`] (and none reported), and folding back within 1e-6 mm.
+#[track_caller]
+pub fn check_net(u: &Unfolding, what: &str) {
+    assert_isometric(&u.mesh, &u.net, 1e-9);
+    assert_forest(&u.mesh, &u.net);
+    assert_saddle_rule(&u.mesh, &u.net);
+    let missing = assert_cuts(&u.mesh, &u.net);
+    assert_eq!(
+        missing,
+        u.tabs.missing + u.tabs.short,
+        "{what}: missing tabs reported"
+    );
+    let area = max_overlap_area(&u.net);
+    assert!(area < MAX_SLIVER_MM2, "{what}: overlap area {area:e} mm^2");
+    assert_eq!(u.overlaps, 0, "{what}: overlaps");
+    let err = fold_back_error(&u.mesh, &u.net);
+    assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
+}
 
 /// Every face appears once and its net polygon is congruent to the 3D face: edge lengths and
 /// corner angles agree within `rel` (relative to the face's longest edge / to pi).
