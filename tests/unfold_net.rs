@@ -5,7 +5,7 @@
 mod common;
 
 use common::net_check::*;
-use common::shared_mesh;
+use common::{SHARED_BASELINE, shared_mesh};
 use std::path::Path;
 use wovenfold::Scheme;
 use wovenfold::mesh::obj::read_obj;
@@ -75,14 +75,7 @@ fn same_seed_same_net() {
 /// Piece counts of the baseline unfolder (SOURCES.md): ours must not be worse.
 #[test]
 fn shared_meshes_beat_the_baseline() {
-    for (name, baseline) in [
-        ("cube", 1),
-        ("icosphere1", 1),
-        ("icosphere2", 1),
-        ("spot_control_mesh", 16),
-        ("fuze", 15),
-        ("spot_quadrangulated", 66),
-    ] {
+    for (name, baseline) in SHARED_BASELINE {
         let u =
             unfold::unfold(&shared_mesh(name, MESH_SIZE_MM), &UnfoldOptions::default()).unwrap();
         assert_eq!(u.strategy, Strategy::General);

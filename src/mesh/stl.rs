@@ -184,28 +184,9 @@ mod tests {
     fn stl_round_trip_preserves_area_and_volume() {
         let m = l_prism();
         assert!((m.volume() - 4.5).abs() < 1e-12);
-        let cube = Mesh::new(
-            vec![
-                DVec3::new(0., 0., 0.),
-                DVec3::new(1., 0., 0.),
-                DVec3::new(1., 1., 0.),
-                DVec3::new(0., 1., 0.),
-                DVec3::new(0., 0., 1.),
-                DVec3::new(1., 0., 1.),
-                DVec3::new(1., 1., 1.),
-                DVec3::new(0., 1., 1.),
-            ],
-            vec![
-                vec![0, 3, 2, 1],
-                vec![4, 5, 6, 7],
-                vec![0, 1, 5, 4],
-                vec![1, 2, 6, 5],
-                vec![2, 3, 7, 6],
-                vec![3, 0, 4, 7],
-            ],
-        )
-        .scaled(0.7)
-        .translated(DVec3::new(-5.0, 0.0, 0.0));
+        let cube = Mesh::cube(1.0)
+            .scaled(0.7)
+            .translated(DVec3::new(-5.0, 0.0, 0.0));
         let bytes = write_stl(&[&m, &cube]);
         let tri_count = (2 * (7 - 2) + 7 * 2) + 12;
         assert_eq!(bytes.len(), 84 + 50 * tri_count);

@@ -7,8 +7,8 @@
 //! zero-area ears (dropped, their outline edge carried over); a self-intersecting polygon is
 //! still cut into triangles covering it (a fallback clips the most convex vertex).
 
+use crate::mesh::planar::orient;
 use glam::{DVec2, DVec3};
-use robust::{Coord, orient2d};
 
 /// A triangle: three indices into the polygon's points, and per edge (0-1, 1-2, 2-0) whether
 /// it lies on the polygon's outline.
@@ -20,29 +20,9 @@ pub struct Tri {
     pub outline: [bool; 3],
 }
 
-/// Newell's normal of a polygon (not normalised; zero for a degenerate one).
-pub fn newell(points: &[DVec3]) -> DVec3 {
-    let n = points.len();
-    let mut s = DVec3::ZERO;
-    for i in 0..n {
-        let (a, b) = (points[i], points[(i + 1) % n]);
-        s += DVec3::new(
-            (a.y - b.y) * (a.z + b.z),
-            (a.z - b.z) * (a.x + b.x),
-            (a.x - b.x) * (a.y + b.y),
-        );
-    }
-    s
-}
-
-fn c(p: DVec2) -> Coord<f64> {
-    Coord { x: p.x, y: p.y }
-}
-
-/// Orientation of (a, b, p): > 0 left turn, exact sign.
-fn orient(a: DVec2, b: DVec2, p: DVec2) -> f64 {
-    orient2d(c(a), c(b), c(p))
-}
+/// Newell's normal of a polygon (the mesh module's; not normalised, zero for a degenerate
+/// one).
+pub use crate::mesh::metrics::newell;
 
 /// The polygon's points in its dominant coordinate plane, counter-clockwise when seen from
 /// the side its Newell normal points to.

@@ -5,7 +5,8 @@
 //!   (sum of the signed solid angles of its fan-triangulated faces over 4 pi): 1 inside an
 //!   outward-oriented closed mesh, 0 outside, 1/2 on a face.
 //! - [`tile`]: a unit-cell tile at the default size from (a, b, scheme, rounds).
-//! - [`shared_mesh`]: a mesh of `../shared/meshes/` scaled to a given largest side.
+//! - [`shared_mesh`]: a mesh of `../shared/meshes/` scaled to a given largest side;
+//!   [`SHARED_BASELINE`]: those meshes with the baseline unfolder's piece counts.
 //! - [`net_check`]: independent checks of a net against its mesh ([`net_check::check_net`]
 //!   runs them all on an unfolding).
 //! - [`weave`]: a sample job's weave ([`weave::sample_weave`]).
@@ -55,6 +56,17 @@ pub fn shared_mesh(name: &str, size_mm: f64) -> Mesh {
     let (lo, hi) = m.bounds().unwrap();
     m.scaled(size_mm / (hi - lo).max_element())
 }
+
+/// The shared meshes and the piece counts of the baseline unfolder on them (SOURCES.md; 66 is
+/// the better of 66-68): the unfolder must not need more pieces.
+pub const SHARED_BASELINE: [(&str, usize); 6] = [
+    ("cube", 1),
+    ("icosphere1", 1),
+    ("icosphere2", 1),
+    ("spot_control_mesh", 16),
+    ("fuze", 15),
+    ("spot_quadrangulated", 66),
+];
 
 /// Signed solid angle of the triangle (a, b, c) seen from the origin (Van Oosterom and
 /// Strackee). Positive when the triangle is counter-clockwise seen from the origin's
