@@ -20,9 +20,23 @@ pub struct Tri {
     pub outline: [bool; 3],
 }
 
-/// Newell's normal of a polygon (the mesh module's; not normalised, zero for a degenerate
-/// one).
-pub use crate::mesh::metrics::newell;
+/// Newell's normal of a polygon (not normalised; zero for a degenerate one). Summed per edge
+/// from coordinate differences and sums, not from cross products like
+/// `mesh::metrics::newell`: the two round differently, and the renderer's pictures (and its
+/// ray-caster test) were made with this one.
+pub fn newell(points: &[DVec3]) -> DVec3 {
+    let n = points.len();
+    let mut s = DVec3::ZERO;
+    for i in 0..n {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        s += DVec3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
+    }
+    s
+}
 
 /// The polygon's points in its dominant coordinate plane, counter-clockwise when seen from
 /// the side its Newell normal points to.

@@ -63,6 +63,9 @@ fn assert_tiles_2d(p: &[DVec2], tris: &[[usize; 3]]) {
 /// tested against every candidate ear. The reference for [`ear_clip`].
 fn all_vertex_clip(p: &[DVec2]) -> Vec<[usize; 3]> {
     let n = p.len();
+    if n == 3 {
+        return vec![[0, 1, 2]];
+    }
     let o = |a: usize, b: usize, c: usize| orient(p[a], p[b], p[c]);
     let mut prev: Vec<usize> = (0..n).map(|i| (i + n - 1) % n).collect();
     let mut next: Vec<usize> = (0..n).map(|i| (i + 1) % n).collect();
