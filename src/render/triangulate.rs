@@ -7,8 +7,8 @@
 //! zero-area ears (dropped, their outline edge carried over); a self-intersecting polygon is
 //! still cut into triangles covering it (a fallback clips the most convex vertex).
 
+use crate::mesh::planar::orient;
 use glam::{DVec2, DVec3};
-use robust::{Coord, orient2d};
 
 /// A triangle: three indices into the polygon's points, and per edge (0-1, 1-2, 2-0) whether
 /// it lies on the polygon's outline.
@@ -20,7 +20,10 @@ pub struct Tri {
     pub outline: [bool; 3],
 }
 
-/// Newell's normal of a polygon (not normalised; zero for a degenerate one).
+/// Newell's normal of a polygon (not normalised; zero for a degenerate one). Summed per edge
+/// from coordinate differences and sums, not from cross products like
+/// `mesh::metrics::newell`: the two round differently, and the renderer's pictures (and its
+/// ray-caster test) were made with this one.
 pub fn newell(points: &[DVec3]) -> DVec3 {
     let n = points.len();
     let mut s = DVec3::ZERO;
@@ -33,15 +36,6 @@ pub fn newell(points: &[DVec3]) -> DVec3 {
         );
     }
     s
-}
-
-fn c(p: DVec2) -> Coord<f64> {
-    Coord { x: p.x, y: p.y }
-}
-
-/// Orientation of (a, b, p): > 0 left turn, exact sign.
-fn orient(a: DVec2, b: DVec2, p: DVec2) -> f64 {
-    orient2d(c(a), c(b), c(p))
 }
 
 /// The polygon's points in its dominant coordinate plane, counter-clockwise when seen from
