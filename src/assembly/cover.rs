@@ -171,9 +171,9 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
     let mut seams = 0usize;
     for t in &kit.types {
         let labels = if t.count > 1 {
-            format!("{0} #1 ... {0} #{1}", t.label, t.count)
+            format!("{0} #1 ... #{1}", t.part_name(), t.count)
         } else {
-            format!("{} #1", t.label)
+            format!("{} #1", t.part_name())
         };
         let sheets = if t.sheets.is_empty() {
             "-".to_string()

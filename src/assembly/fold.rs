@@ -9,19 +9,23 @@ use crate::render::canvas::{Anchor, Canvas, Pen};
 use crate::render::paint::{MESH_RGB, Paint};
 use crate::render::picture::ratio;
 use crate::render::{Render, Scene, View};
+use crate::sheets::compose::{LabelMode, PRINT_DASH_MM, PRINT_GAP_MM, place_labels, seam_labels};
+use crate::sheets::pdf::DOT_MM;
 use glam::{DVec2, DVec3};
 
-/// Mountain folds: red, long dashes.
+/// Mountain folds: red, dash-dot, the pattern of the printed cut sheets.
 pub const MOUNTAIN: Pen = Pen {
     colour: [0.80, 0.10, 0.10],
     width_mm: 0.35,
-    dash_mm: Some([3.0, 1.2]),
+    dash_mm: Some([PRINT_DASH_MM, PRINT_GAP_MM]),
+    dot_mm: Some(DOT_MM),
 };
-/// Valley folds: blue, short dashes.
+/// Valley folds: blue, dashed, the pattern of the printed cut sheets.
 pub const VALLEY: Pen = Pen {
     colour: [0.10, 0.30, 0.85],
     width_mm: 0.35,
-    dash_mm: Some([1.0, 1.0]),
+    dash_mm: Some([PRINT_DASH_MM, PRINT_GAP_MM]),
+    dot_mm: None,
 };
 /// Face fill of the net drawing.
 const FACE_RGB: [f64; 3] = [0.97, 0.95, 0.90];
@@ -106,21 +110,18 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
         };
         c.line(vec![map(f.a), map(f.b)], pen);
     }
+    // The numbers are placed by the cut sheets' label placer, in net millimetres: on their
+    // edge, inside their face, one character height from each other (smaller or with a leader
+    // when crowded), so that no two numbers read as one at this reduced scale either.
     let size_mm = (2.2 * s.sqrt()).clamp(1.8, 2.6);
-    for cut in &net.cuts {
-        let d = cut.b - cut.a;
-        let Some(t) = d.try_normalize() else { continue };
-        // Inside the face (left of a -> b in the y-up net), one text height in.
-        let m = 0.5 * (cut.a + cut.b) + t.perp() * (size_mm / s).min(4.0);
-        let q = map(m) + DVec2::new(0.0, size_mm * 0.35);
-        c.styled_text(
-            q,
-            size_mm,
-            Anchor::Middle,
-            true,
-            SEAM_RGB,
-            &seam_text(cut.label),
-        );
+    let placed = place_labels(net, seam_labels(net), size_mm / s, LabelMode::Faces, &[]);
+    for l in &placed.labels {
+        if let Some([a, b]) = l.leader {
+            c.line(vec![map(a), map(b)], Pen::solid(SEAM_RGB, 0.15));
+        }
+        let page_mm = l.size_mm * s;
+        let q = map(l.centre) + DVec2::new(0.0, page_mm * 0.35);
+        c.styled_text(q, page_mm, Anchor::Middle, true, SEAM_RGB, &l.text);
     }
     s
 }
@@ -265,16 +266,15 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
     let order: Vec<String> = seams.iter().map(|s| seam_text(s.0)).collect();
     let mut steps = vec![
         format!(
-            "Cut out the parts labelled {} #1 to {} #{}{sheets}; each tile is {} piece{}.",
-            t.label,
-            t.label,
+            "Cut out the parts labelled {} #1 to #{}{sheets}; each tile is {} piece{}.",
+            t.part_name(),
             t.count.max(1),
             pieces,
             if pieces == 1 { "" } else { "s" }
         ),
         format!(
             "Crease every fold before gluing, printed side up: {mountains} mountain folds (red, \
-             long dashes) and {valleys} valley folds (blue, short dashes). Fold each one \
+             dash-dot as on the sheets) and {valleys} valley folds (blue, dashed). Fold each one \
              fully, then open it half way."
         ),
         format!(

@@ -53,6 +53,16 @@ pub struct KitType<'a> {
     pub mirror_of: Option<String>,
 }
 
+impl KitType<'_> {
+    /// The name printed on its parts on the cut sheets (before ` #copy`): the net's name (the
+    /// label and the tile's parameters, `warp a0.8 b0.5 n0 50mm`), else the label; the same rule
+    /// as `sheets::compose::part_label_text`.
+    pub fn part_name(&self) -> &str {
+        let n = self.net.name.trim();
+        if n.is_empty() { &self.label } else { n }
+    }
+}
+
 /// One magnet pocket of a tile type, in the type's frame (the mesh of `Weave::types`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct KitPocket {

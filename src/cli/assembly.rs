@@ -25,13 +25,14 @@ pub struct TypeNet {
     pub mirror_of: Option<String>,
 }
 
-/// The sheet numbers (1-based, sorted, distinct) the parts of tile `label` went to.
-fn sheets_of(report: Option<&ComposeReport>, label: &str) -> Vec<usize> {
+/// The sheets (1-based) holding parts of the tile named `label` or `name` in the sheets'
+/// report (a weave names its nets by type label, the one-tile job by the part name).
+fn sheets_of(report: Option<&ComposeReport>, label: &str, name: &str) -> Vec<usize> {
     let mut v: Vec<usize> = report
         .map(|r| {
             r.parts
                 .iter()
-                .filter(|p| p.tile == label)
+                .filter(|p| p.tile == label || p.tile == name.trim())
                 .map(|p| p.sheet + 1)
                 .collect()
         })
@@ -127,7 +128,7 @@ pub fn add_assembly(
                 mesh: &t.mesh,
                 net: &t.net,
                 count: t.count,
-                sheets: sheets_of(report, &t.label),
+                sheets: sheets_of(report, &t.label, &t.net.name),
                 mirror_of: t.mirror_of.clone(),
             })
             .collect(),

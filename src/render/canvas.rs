@@ -20,6 +20,9 @@ pub struct Pen {
     pub width_mm: f64,
     /// Dash and gap lengths (mm); None: solid.
     pub dash_mm: Option<[f64; 2]>,
+    /// With dashes: a dot of this length (mm) between them, each followed by the gap (dash-dot,
+    /// the printed sheets' mountain folds).
+    pub dot_mm: Option<f64>,
 }
 
 impl Pen {
@@ -29,6 +32,7 @@ impl Pen {
             colour,
             width_mm,
             dash_mm: None,
+            dot_mm: None,
         }
     }
 
@@ -38,6 +42,17 @@ impl Pen {
             colour,
             width_mm,
             dash_mm: Some([dash, gap]),
+            dot_mm: None,
+        }
+    }
+
+    /// The dash pattern (mm): `[dash, gap]`, or `[dash, gap, dot, gap]` for a dash-dot pen;
+    /// empty for a solid pen.
+    pub fn pattern_mm(&self) -> Vec<f64> {
+        match (self.dash_mm, self.dot_mm) {
+            (None, _) => Vec::new(),
+            (Some([a, b]), None) => vec![a, b],
+            (Some([a, b]), Some(d)) => vec![a, b, d, b],
         }
     }
 }

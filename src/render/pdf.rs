@@ -40,7 +40,7 @@ struct Page {
     stroke: Option<Rgb>,
     fill: Option<Rgb>,
     width: Option<f64>,
-    dash: Option<Option<[f64; 2]>>,
+    dash: Option<Vec<f64>>,
 }
 
 impl Page {
@@ -73,15 +73,13 @@ impl Page {
                 .push(Op::SetOutlineThickness { pt: pt(p.width_mm) });
             self.width = Some(p.width_mm);
         }
-        if self.dash != Some(p.dash_mm) {
-            let pattern: Vec<f32> = p
-                .dash_mm
-                .map(|[a, b]| vec![pt(a).0, pt(b).0])
-                .unwrap_or_default();
+        let mm = p.pattern_mm();
+        if self.dash.as_ref() != Some(&mm) {
+            let pattern: Vec<f32> = mm.iter().map(|&v| pt(v).0).collect();
             self.ops.push(Op::SetLineDashPattern {
                 dash: LineDashPattern::new(0.0, &pattern),
             });
-            self.dash = Some(p.dash_mm);
+            self.dash = Some(mm);
         }
     }
 

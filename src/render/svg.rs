@@ -50,9 +50,11 @@ fn pen_attrs(mut e: Path, pen: Option<&Pen>) -> Path {
                 .set("stroke-width", num(p.width_mm))
                 .set("stroke-linejoin", "round")
                 .set("stroke-linecap", "round");
-            if let Some([a, b]) = p.dash_mm {
+            let pattern = p.pattern_mm();
+            if !pattern.is_empty() {
+                let text: Vec<String> = pattern.iter().map(|&v| num(v)).collect();
                 e = e
-                    .set("stroke-dasharray", format!("{} {}", num(a), num(b)))
+                    .set("stroke-dasharray", text.join(" "))
                     .set("stroke-linecap", "butt");
             }
             e
