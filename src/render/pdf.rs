@@ -201,8 +201,10 @@ pub fn canvases_pdf(pages: &[Canvas]) -> Vec<u8> {
     let mut doc = PdfDocument::new(&crate::sheets::pdf::ascii(&title));
     doc.metadata.info.producer = PRODUCER.into();
     doc.metadata.info.creator = PRODUCER.into();
+    // Pages are independent: their operations are built in parallel, in page order.
+    use rayon::prelude::*;
     let out: Vec<PdfPage> = pages
-        .iter()
+        .par_iter()
         .map(|c| PdfPage::new(Mm(c.width_mm as f32), Mm(c.height_mm as f32), canvas_ops(c)))
         .collect();
     doc.with_pages(out);

@@ -353,7 +353,17 @@ pub fn save_deterministic(doc: &PdfDocument, id: [u8; 16]) -> Vec<u8> {
     let id = Object::String(id.to_vec(), StringFormat::Hexadecimal);
     lo.trailer.set("ID", Object::Array(vec![id.clone(), id]));
     if opts.optimize {
-        lo.compress();
+        // lopdf's `Document::compress`, stream by stream in parallel: each stream is deflated
+        // on its own, so the bytes are the same as the sequential loop's.
+        use rayon::prelude::*;
+        lo.objects.par_iter_mut().for_each(|(_, object)| {
+            if let Object::Stream(stream) = object
+                && stream.allows_compression
+            {
+                // As lopdf: a stream that fails to compress stays as it is.
+                let _ = stream.compress();
+            }
+        });
     }
     let mut out = Vec::new();
     // Writing into a Vec cannot fail; an error would leave a truncated buffer, never a panic.

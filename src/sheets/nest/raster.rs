@@ -147,13 +147,25 @@ impl Bitmap {
 
     /// True when `shape` placed with its cell (0, 0) on cell `(col, row)` shares a set cell
     /// with `self`, or sticks out of `self` (outside counts as occupied).
+    #[cfg(test)]
     pub fn collides(&self, shape: &Bitmap, col: usize, row: usize) -> bool {
+        self.collides_from(shape, col, row, &mut 0)
+    }
+
+    /// As [`Bitmap::collides`], testing the shape's rows from `*hint` on (then the rows before
+    /// it) and leaving in `*hint` the row that collided. The answer does not depend on the
+    /// hint; a scan's neighbouring positions usually collide in the same row.
+    pub fn collides_from(&self, shape: &Bitmap, col: usize, row: usize, hint: &mut usize) -> bool {
         if col + shape.cols > self.cols || row + shape.rows > self.rows {
             return true;
         }
+        if shape.rows == 0 {
+            return false;
+        }
         let (w0, s) = (col / 64, col % 64);
         let words = shape.cols.div_ceil(64);
-        for r in 0..shape.rows {
+        let start = *hint % shape.rows;
+        for r in (start..shape.rows).chain(0..start) {
             let srow = &shape.bits[r * shape.wpr..r * shape.wpr + words];
             let base = (row + r) * self.wpr + w0;
             let drow = &self.bits[base..base + words + 1];
@@ -164,6 +176,7 @@ impl Bitmap {
                 let lo = w << s;
                 let hi = if s == 0 { 0 } else { w >> (64 - s) };
                 if drow[j] & lo != 0 || drow[j + 1] & hi != 0 {
+                    *hint = r;
                     return true;
                 }
             }
