@@ -386,6 +386,18 @@ fn frame_for(prepared: &[Prepared], o: &NestOptions) -> Frame {
 /// search on one gives the answer for the other.
 type History = Vec<(usize, usize, [u64; 2])>;
 
+/// A sheet being filled, with its history. Placements are applied to `sheet` (raster and
+/// triangles) lazily, only when a search on it misses the memo: a sheet that repeats an earlier
+/// one is never rasterised.
+struct Open {
+    sheet: Sheet,
+    history: History,
+    /// How many entries of `history` are applied to `sheet`.
+    applied: usize,
+    /// Area of the parts on it (mm^2), summed in placement order.
+    area: f64,
+}
+
 /// One bottom-left fill pass in `order` with gravity `g`; placements in input order.
 ///
 /// [`best_on`] is a pure function of a sheet's history and the class searched for (the scan
@@ -400,26 +412,35 @@ fn fill(
     g: Strategy,
 ) -> Vec<Placed> {
     let usable = (frame.w - 2.0 * frame.margin) * (frame.h - 2.0 * frame.margin);
-    let mut sheets: Vec<(Sheet, History)> = Vec::new();
+    let mut sheets: Vec<Open> = Vec::new();
     // Per sheet, the classes known not to fit on it. A sheet only ever gains parts, so its free
     // space only shrinks: a class that found no place once never finds one later.
     let mut closed: Vec<Vec<usize>> = Vec::new();
     let mut memo: HashMap<(History, usize), Option<(usize, DVec2)>> = HashMap::new();
-    let mut search = |sheet: &mut Sheet, history: &History, class: usize| {
-        memo.entry((history.clone(), class))
-            .or_insert_with(|| best_on(sheet, frame, &orients[class], class, g))
-            .to_owned()
+    let mut search = |open: &mut Open, class: usize| {
+        if let Some(&hit) = memo.get(&(open.history.clone(), class)) {
+            return hit;
+        }
+        for &(c, ri, [x, y]) in &open.history[open.applied..] {
+            let p = DVec2::new(f64::from_bits(x), f64::from_bits(y));
+            open.sheet
+                .place(frame, &orients[c][ri], p, prepared[c].area);
+        }
+        open.applied = open.history.len();
+        let found = best_on(&mut open.sheet, frame, &orients[class], class, g);
+        memo.insert((open.history.clone(), class), found);
+        found
     };
     let mut placed: Vec<Option<Placed>> = vec![None; prepared.len()];
     for &pi in order {
         let part = &prepared[pi];
         let class = part.class;
         let mut spot = None;
-        for (s, (sheet, history)) in sheets.iter_mut().enumerate() {
-            if usable - sheet.area < part.area || closed[s].contains(&class) {
+        for (s, open) in sheets.iter_mut().enumerate() {
+            if usable - open.area < part.area || closed[s].contains(&class) {
                 continue;
             }
-            if let Some(found) = search(sheet, history, class) {
+            if let Some(found) = search(open, class) {
                 spot = Some((s, found));
                 break;
             }
@@ -428,20 +449,26 @@ fn fill(
         let (s, (ri, p)) = match spot {
             Some(x) => x,
             None => {
-                let mut sheet = Sheet::new(frame);
+                let mut open = Open {
+                    sheet: Sheet::new(frame),
+                    history: Vec::new(),
+                    applied: 0,
+                    area: 0.0,
+                };
                 // Always succeeds: the part was checked to fit an empty sheet.
-                let Some(found) = search(&mut sheet, &Vec::new(), class) else {
+                let Some(found) = search(&mut open, class) else {
                     continue;
                 };
-                sheets.push((sheet, Vec::new()));
+                sheets.push(open);
                 closed.push(Vec::new());
                 (sheets.len() - 1, found)
             }
         };
         let o = &orients[class][ri];
-        let (sheet, history) = &mut sheets[s];
-        sheet.place(frame, o, p, part.area);
-        history.push((class, ri, [p.x.to_bits(), p.y.to_bits()]));
+        let open = &mut sheets[s];
+        open.area += part.area;
+        open.history
+            .push((class, ri, [p.x.to_bits(), p.y.to_bits()]));
         placed[pi] = Some(Placed {
             part: pi,
             sheet: s,

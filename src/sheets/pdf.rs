@@ -353,15 +353,14 @@ pub fn save_deterministic(doc: &PdfDocument, id: [u8; 16]) -> Vec<u8> {
     let id = Object::String(id.to_vec(), StringFormat::Hexadecimal);
     lo.trailer.set("ID", Object::Array(vec![id.clone(), id]));
     if opts.optimize {
-        // lopdf's `Document::compress`, stream by stream in parallel: each stream is deflated
-        // on its own, so the bytes are the same as the sequential loop's.
+        // As lopdf's `Document::compress`, stream by stream in parallel (each stream is
+        // deflated on its own: the bytes do not depend on the threads), at the default level.
         use rayon::prelude::*;
         lo.objects.par_iter_mut().for_each(|(_, object)| {
             if let Object::Stream(stream) = object
                 && stream.allows_compression
             {
-                // As lopdf: a stream that fails to compress stays as it is.
-                let _ = stream.compress();
+                deflate(stream);
             }
         });
     }
@@ -369,6 +368,24 @@ pub fn save_deterministic(doc: &PdfDocument, id: [u8; 16]) -> Vec<u8> {
     // Writing into a Vec cannot fail; an error would leave a truncated buffer, never a panic.
     let _ = lo.save_to(&mut out);
     out
+}
+
+/// Deflates an unfiltered stream (zlib, default level) when that makes it shorter, as lopdf's
+/// `Stream::compress` does at its best level; a stream that fails to compress stays as it is.
+fn deflate(stream: &mut lopdf044::Stream) {
+    use std::io::Write;
+    if stream.dict.get(b"Filter").is_ok() {
+        return;
+    }
+    let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+    if z.write_all(&stream.content).is_err() {
+        return;
+    }
+    let Ok(packed) = z.finish() else { return };
+    if packed.len() + 19 < stream.content.len() {
+        stream.dict.set("Filter", "FlateDecode");
+        stream.set_content(packed);
+    }
 }
 
 /// True for a UTF-16BE string holding only its byte order mark.
