@@ -3,23 +3,10 @@
 //! place, passes through no tile already placed. A wrong order (over tiles first) must fail
 //! the same sweep, so the check can fail.
 
-use wovenfold::Tile;
-use wovenfold::assembly::order::{Layer, Order, order, sweep_check};
-use wovenfold::job::Job;
-use wovenfold::weave::layout::WeaveSpec;
-use wovenfold::weave::{NoProgress, Weave, build};
+mod common;
 
-fn sample(name: &str) -> Weave {
-    let path = format!("samples/{name}");
-    let job = Job::load(std::path::Path::new(&path)).unwrap();
-    let params = job.tile_params().unwrap();
-    let tile = Tile::new(&params).unwrap();
-    let section = job.weave.clone().unwrap();
-    let read = |n: &str| std::fs::read_to_string(job.resolve(n)).map_err(|e| e.to_string());
-    let spec =
-        WeaveSpec::from_request(&section.request(), "weave.", params.size_mm, &read).unwrap();
-    build(&spec, &tile, &NoProgress).unwrap()
-}
+use common::weave::sample_weave as sample;
+use wovenfold::assembly::order::{Layer, Order, order, sweep_check};
 
 const SAMPLES: [&str; 6] = [
     "plain-slab.toml",

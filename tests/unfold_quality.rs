@@ -7,30 +7,17 @@
 mod common;
 
 use common::net_check::*;
+use common::{SHARED_BASELINE as SHARED, shared_mesh as mesh};
 use glam::DVec3;
 use std::collections::HashMap;
-use std::path::Path;
-use wovenfold::mesh::obj::read_obj;
 use wovenfold::mesh::{Mesh, Topology};
 use wovenfold::unfold::coplanar::{COPLANAR_DEG, merge_coplanar};
 use wovenfold::unfold::geom2::convex_hull;
 use wovenfold::unfold::{self, UnfoldOptions, Unfolding, compact};
 
+/// The shared net checks, and no glue tab on an open-boundary edge.
 fn check_all(u: &Unfolding, what: &str) {
-    assert_isometric(&u.mesh, &u.net, 1e-9);
-    assert_forest(&u.mesh, &u.net);
-    assert_saddle_rule(&u.mesh, &u.net);
-    let missing = assert_cuts(&u.mesh, &u.net);
-    assert_eq!(
-        missing,
-        u.tabs.missing + u.tabs.short,
-        "{what}: missing tabs"
-    );
-    let area = max_overlap_area(&u.net);
-    assert!(area < 1e-4, "{what}: overlap area {area:e} mm^2");
-    assert_eq!(u.overlaps, 0, "{what}: overlaps");
-    let err = fold_back_error(&u.mesh, &u.net);
-    assert!(err < 1e-6, "{what}: folding back is {err:e} mm off");
+    check_net(u, what);
     // No glue tab on an open-boundary edge (one side only: nothing to glue it to).
     let topo = Topology::new(&u.mesh);
     for p in &u.net.pieces {
@@ -209,22 +196,6 @@ fn a_flat_open_sheet_is_one_face_without_slits() {
     assert!(u.net.folds.is_empty());
     check_all(&u, "sheet");
 }
-
-fn mesh(name: &str, size: f64) -> Mesh {
-    let m = read_obj(Path::new(&format!("../shared/meshes/{name}.obj"))).unwrap();
-    let (lo, hi) = m.bounds().unwrap();
-    m.scaled(size / (hi - lo).max_element())
-}
-
-/// The shared meshes and their baseline piece counts (SOURCES.md; 66 is the better of 66-68).
-const SHARED: [(&str, usize); 6] = [
-    ("cube", 1),
-    ("icosphere1", 1),
-    ("icosphere2", 1),
-    ("spot_control_mesh", 16),
-    ("fuze", 15),
-    ("spot_quadrangulated", 66),
-];
 
 /// Pieces reached on the shared meshes at 60 mm on A4 (the test below; the local search of
 /// `unfold/local.rs`). Deterministic: a rise is a regression.
