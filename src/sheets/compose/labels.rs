@@ -18,7 +18,7 @@
 //! label and from the part label of its piece, so that no two numbers read as one. Sizes from
 //! the requested size down to [`MIN_LABEL_MM`] are tried.
 
-use super::super::kerf::point_in_ring;
+use super::super::kerf::{point_in_ring, point_segment_distance};
 use super::{CAP_HEIGHT_EM, LABEL_GAP_EM, MIN_LABEL_MM, TEXT_ADVANCE_EM};
 use crate::net::Net;
 use crate::unfold::geom2::centroid;
@@ -276,16 +276,6 @@ impl Taken {
             *p != piece || box_distance(&me, other) >= CAP_HEIGHT_EM * size.max(*s)
         })
     }
-}
-
-fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let d = b - a;
-    let t = if d.length_squared() > 0.0 {
-        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    p.distance(a + d * t)
 }
 
 /// The Euclidean distance between two convex quadrilaterals (0 when they overlap).

@@ -28,6 +28,7 @@ use crate::magnets::Pocket;
 use crate::mesh::Mesh;
 use crate::net::Net;
 use crate::sheets::drawing::{Anchor, Drawing, LineStyle, Operation, PathItem, TextItem};
+use crate::sheets::kerf::{point_in_ring, point_ring_distance};
 use crate::sheets::nest::Placed;
 use glam::{DVec2, DVec3};
 use lyon::math::point;
@@ -116,33 +117,9 @@ impl MarkLayout {
     }
 }
 
-fn inside(poly: &[DVec2], p: DVec2) -> bool {
-    let mut c = false;
-    for i in 0..poly.len() {
-        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
-        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
-            c = !c;
-        }
-    }
-    c
-}
-
-fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let d = b - a;
-    let t = if d.length_squared() > 0.0 {
-        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    p.distance(a + d * t)
-}
-
 /// True when the disc lies inside the polygon, `clear` mm from its outline.
 pub fn disc_inside(poly: &[DVec2], c: DVec2, r: f64, clear: f64) -> bool {
-    let n = poly.len();
-    n >= 3
-        && inside(poly, c)
-        && (0..n).all(|i| segment_distance(c, poly[i], poly[(i + 1) % n]) >= r + clear)
+    poly.len() >= 3 && point_in_ring(c, poly) && point_ring_distance(c, poly) >= r + clear
 }
 
 /// The marks of the pockets of one type on its net (`mesh` is the mesh the net's face indices
@@ -165,7 +142,7 @@ pub fn pocket_marks(net: &Net, mesh: &Mesh, pockets: &[Pocket], radius: f64) -> 
                 let local = |x: DVec3| DVec2::new((x - p[0]).dot(e1), (x - p[0]).dot(e2));
                 let poly: Vec<DVec2> = p.iter().map(|&x| local(x)).collect();
                 let c = local(pk.centre);
-                if !inside(&poly, c) {
+                if !point_in_ring(c, &poly) {
                     continue;
                 }
                 let q = &nf.polygon;
