@@ -396,6 +396,21 @@ struct Open {
     applied: usize,
     /// Area of the parts on it (mm^2), summed in placement order.
     area: f64,
+    /// The classes known not to fit on it. A sheet only ever gains parts, so its free space
+    /// only shrinks: a class that found no place once never finds one later.
+    closed: Vec<usize>,
+}
+
+impl Open {
+    fn new(frame: &Frame) -> Self {
+        Self {
+            sheet: Sheet::new(frame),
+            history: Vec::new(),
+            applied: 0,
+            area: 0.0,
+            closed: Vec::new(),
+        }
+    }
 }
 
 /// One bottom-left fill pass in `order` with gravity `g`; placements in input order.
@@ -413,22 +428,19 @@ fn fill(
 ) -> Vec<Placed> {
     let usable = (frame.w - 2.0 * frame.margin) * (frame.h - 2.0 * frame.margin);
     let mut sheets: Vec<Open> = Vec::new();
-    // Per sheet, the classes known not to fit on it. A sheet only ever gains parts, so its free
-    // space only shrinks: a class that found no place once never finds one later.
-    let mut closed: Vec<Vec<usize>> = Vec::new();
     let mut memo: HashMap<(History, usize), Option<(usize, DVec2)>> = HashMap::new();
     let mut search = |open: &mut Open, class: usize| {
-        if let Some(&hit) = memo.get(&(open.history.clone(), class)) {
+        let key = (open.history.clone(), class);
+        if let Some(&hit) = memo.get(&key) {
             return hit;
         }
         for &(c, ri, [x, y]) in &open.history[open.applied..] {
             let p = DVec2::new(f64::from_bits(x), f64::from_bits(y));
-            open.sheet
-                .place(frame, &orients[c][ri], p, prepared[c].area);
+            open.sheet.place(frame, &orients[c][ri], p);
         }
         open.applied = open.history.len();
         let found = best_on(&mut open.sheet, frame, &orients[class], class, g);
-        memo.insert((open.history.clone(), class), found);
+        memo.insert(key, found);
         found
     };
     let mut placed: Vec<Option<Placed>> = vec![None; prepared.len()];
@@ -437,30 +449,24 @@ fn fill(
         let class = part.class;
         let mut spot = None;
         for (s, open) in sheets.iter_mut().enumerate() {
-            if usable - open.area < part.area || closed[s].contains(&class) {
+            if usable - open.area < part.area || open.closed.contains(&class) {
                 continue;
             }
             if let Some(found) = search(open, class) {
                 spot = Some((s, found));
                 break;
             }
-            closed[s].push(class);
+            open.closed.push(class);
         }
         let (s, (ri, p)) = match spot {
             Some(x) => x,
             None => {
-                let mut open = Open {
-                    sheet: Sheet::new(frame),
-                    history: Vec::new(),
-                    applied: 0,
-                    area: 0.0,
-                };
+                let mut open = Open::new(frame);
                 // Always succeeds: the part was checked to fit an empty sheet.
                 let Some(found) = search(&mut open, class) else {
                     continue;
                 };
                 sheets.push(open);
-                closed.push(Vec::new());
                 (sheets.len() - 1, found)
             }
         };

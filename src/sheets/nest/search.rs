@@ -134,8 +134,6 @@ pub struct Sheet {
     grid: Grid,
     boxes: Vec<(DVec2, DVec2)>,
     cursors: BTreeMap<(usize, usize), usize>,
-    /// Area of the parts on it (mm^2).
-    pub area: f64,
 }
 
 impl Sheet {
@@ -146,7 +144,6 @@ impl Sheet {
             grid: Grid::new(f.grid_cell, OVERLAP_EPS_MM),
             boxes: Vec::new(),
             cursors: BTreeMap::new(),
-            area: 0.0,
         }
     }
 
@@ -252,7 +249,7 @@ impl Sheet {
     }
 
     /// Records `o` at translation `p` (the caller has checked it is free).
-    pub fn place(&mut self, f: &Frame, o: &Oriented, p: DVec2, area: f64) {
+    pub fn place(&mut self, f: &Frame, o: &Oriented, p: DVec2) {
         let owner = self.boxes.len();
         let origin = DVec2::splat(f.pad as f64 * f.cell);
         let cells: Vec<DVec2> = o
@@ -265,7 +262,6 @@ impl Sheet {
             self.grid.insert(owner, [t[0] + p, t[1] + p, t[2] + p]);
         }
         self.boxes.push((p, p + o.size));
-        self.area += area;
     }
 
     /// Number of parts on the sheet.
