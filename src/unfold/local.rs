@@ -23,7 +23,8 @@ use super::greedy::{Limits, Outcome};
 use super::overlap::{Grid, OVERLAP_EPS_MM};
 use super::{Prepared, SplitMix, compact};
 use glam::DVec2;
-use std::collections::{BTreeMap, HashMap};
+use rustc_hash::FxHashMap as HashMap;
+use std::collections::BTreeMap;
 
 /// The piece of a step is drawn among this many of the smallest pieces.
 pub const SMALLEST: usize = 6;
@@ -239,10 +240,10 @@ impl<'a, 'm> State<'a, 'm> {
         let mut order = members.clone();
         shuffle(&mut order, rng);
         // Face -> (new piece, placed polygon, parent edge).
-        let mut moved: HashMap<usize, Move> = HashMap::new();
+        let mut moved: HashMap<usize, Move> = HashMap::default();
         let mut temp: BTreeMap<usize, (Grid, Vec<DVec2>)> = BTreeMap::new();
         // Fold changes at vertices: every fold inside p counts as cut until re-folded.
-        let mut delta: HashMap<usize, isize> = HashMap::new();
+        let mut delta: HashMap<usize, isize> = HashMap::default();
         for &f in &members {
             for &e in &prep.topo.face_edges[f] {
                 if self.fold[e] {
@@ -257,7 +258,7 @@ impl<'a, 'm> State<'a, 'm> {
         }
         // Folds from every face of p to faces of p not moved: only leaves (at most one) move,
         // so what is left of p stays one piece.
-        let mut rest_deg: HashMap<usize, usize> = HashMap::new();
+        let mut rest_deg: HashMap<usize, usize> = HashMap::default();
         for &f in &members {
             let d = prep.topo.face_edges[f]
                 .iter()
@@ -343,7 +344,7 @@ impl<'a, 'm> State<'a, 'm> {
             .copied()
             .filter(|f| !moved.contains_key(f))
             .collect();
-        let mut comp: HashMap<usize, usize> = HashMap::new();
+        let mut comp: HashMap<usize, usize> = HashMap::default();
         let mut parts = 0;
         for &r in &rest {
             if comp.contains_key(&r) {
@@ -389,7 +390,7 @@ impl<'a, 'm> State<'a, 'm> {
         changes.dedup();
         let mut parents: Vec<usize> = moved.values().map(|m| m.2).collect();
         parents.sort_unstable();
-        let mut folds_at = HashMap::<usize, isize>::new();
+        let mut folds_at = HashMap::<usize, isize>::default();
         for &(e, _) in &changes {
             for &x in &prep.topo.edges[e].v {
                 *folds_at.entry(x).or_default() -= 1;
@@ -483,6 +484,7 @@ pub fn improve(
     // Pieces on which nothing moved, until something next to them changes.
     let mut stuck = vec![false; st.faces.len()];
     let mut timed_out = false;
+
     for step in 0..steps {
         let pieces = st.pieces();
         if pieces <= lower || since > patience {
@@ -504,6 +506,7 @@ pub fn improve(
         let before = st.faces[p].clone();
         if st.join(p) {
             since = 0;
+
             st.unstick(&before, &mut stuck);
             continue;
         }
