@@ -254,3 +254,42 @@ fn the_time_limit_returns_the_best_net_so_far_with_a_note() {
     assert!(!u.timed_out);
     assert!(u.notes.is_empty(), "{:?}", u.notes);
 }
+
+/// A cube with a fin: a square standing out of the top face along one of its edges, so that
+/// edge has three sides. The tabs used to index its "other side" out of bounds (a panic on
+/// every mesh with non-manifold edges, found by the Blender survey). Now the net is whole and
+/// checked, that edge gets no tab and is reported, every other cut edge keeps its tab.
+#[test]
+fn a_non_manifold_fin_unfolds_with_tabs_and_no_tab_on_the_fin_edge() {
+    let mut m = Mesh::cube(40.0);
+    let top: Vec<usize> = (0..m.positions.len())
+        .filter(|&i| m.positions[i].z == 40.0 && m.positions[i].y == 0.0)
+        .collect();
+    assert_eq!(top.len(), 2, "the top front edge");
+    let (a, b) = (top[0], top[1]);
+    let n = m.positions.len();
+    m.positions
+        .push(m.positions[b] + DVec3::new(0.0, -30.0, 30.0));
+    m.positions
+        .push(m.positions[a] + DVec3::new(0.0, -30.0, 30.0));
+    m.faces.push(vec![a, b, n, n + 1]);
+    let m = Mesh::new(m.positions, m.faces);
+    let (u, _) = timed(&m, &UnfoldOptions::default());
+    let u = u.expect("unfolds");
+    check(&u, "cube with a fin");
+    assert_eq!(u.tabs.non_manifold, 1, "{:?}", u.tabs);
+    let (pa, pb) = (m.positions[a], m.positions[b]);
+    let topo = wovenfold::mesh::Topology::new(&u.mesh);
+    let fin_edge = |e: usize| {
+        let [x, y] = topo.edges[e].v.map(|v| u.mesh.positions[v]);
+        (x == pa && y == pb) || (x == pb && y == pa)
+    };
+    assert_eq!((0..topo.edges.len()).filter(|&e| fin_edge(e)).count(), 1);
+    for p in &u.net.pieces {
+        assert!(
+            p.tabs.iter().all(|t| !fin_edge(t.edge)),
+            "a tab on the fin edge"
+        );
+    }
+    assert_eq!(u.tabs.missing, 0, "{:?}", u.tabs);
+}

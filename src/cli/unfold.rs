@@ -148,6 +148,7 @@ pub fn summary_json(u: &Unfolding, seconds: Option<f64>) -> serde_json::Value {
             "missing": u.tabs.missing,
             "too_short": u.tabs.short,
             "open_edges": u.tabs.open,
+            "non_manifold_edges": u.tabs.non_manifold,
         },
     });
     if let Some(s) = seconds {

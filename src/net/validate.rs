@@ -240,19 +240,21 @@ pub fn validate(net: &Net) -> Result<(), NetError> {
             ));
         }
     }
-    let mut cut_sides: HashMap<usize, usize> = HashMap::new();
+    // One side per face around an edge: two on a manifold edge, more on a non-manifold one.
+    let mut cut_sides: HashMap<(usize, usize), usize> = HashMap::new();
     for (k, c) in net.cuts.iter().enumerate() {
         let at = format!("cuts[{k}]");
         piece_ok(format!("{at}.piece"), c.piece)?;
         face_in(format!("{at}.face"), c.face, c.piece)?;
         endpoint(format!("{at}.a"), c.a, c.piece, &[c.face])?;
         endpoint(format!("{at}.b"), c.b, c.piece, &[c.face])?;
-        let n = cut_sides.entry(c.edge).or_default();
-        *n += 1;
-        if *n > 2 {
+        if let Some(first) = cut_sides.insert((c.edge, c.face), k) {
             return Err(bad(
                 format!("{at}.edge"),
-                format!("edge {} is cut on more than two sides", c.edge),
+                format!(
+                    "edge {} of face {} is cut twice (also cuts[{first}]): one side per face",
+                    c.edge, c.face
+                ),
             ));
         }
     }

@@ -12,7 +12,8 @@
 //! [`TAB_FACE_MARGIN_MM`], and outside every tab already glued under the same face (edges are
 //! visited in id order, so earlier edges keep their tabs whole: deterministic). Edges with one
 //! side only (an open mesh's boundary) have nothing to be glued to and get no tab
-//! ([`TabReport::open`]).
+//! ([`TabReport::open`]), nor do edges with more than two sides (non-manifold: the mesh does not
+//! say which two glue together; [`TabReport::non_manifold`]).
 
 mod clip;
 pub use clip::{GlueRegion, TAB_FACE_MARGIN_MM};
@@ -60,6 +61,9 @@ pub struct TabReport {
     pub short: usize,
     /// Open-boundary edges (one side only): nothing to glue to, so no tab.
     pub open: usize,
+    /// Non-manifold edges (three or more sides, e.g. a fin on a body): which two sides glue
+    /// together is not defined by the mesh, so none gets a tab.
+    pub non_manifold: usize,
 }
 
 /// Triangles of a simple polygon (ear clipping).
@@ -146,6 +150,10 @@ pub fn add_tabs(prep: &Prepared, net: &mut Net, tab_mm: f64) -> TabReport {
         }
         if s.len() < 2 {
             report.open += 1;
+            continue;
+        }
+        if s.len() > 2 {
+            report.non_manifold += 1;
             continue;
         }
         let [u, v] = prep.topo.edges[edge].v;
