@@ -16,7 +16,8 @@ What it does, in the order the add-on's export operator would:
    `Unfolder(ob)` (builds its edge wrappers, checks the mesh) then `Unfolder.prepare`
    (generate_cuts: the greedy join over edges sorted by priority, with its overlap test;
    finalize_islands: each island's rotation into its bounding box; enumerate; save_uv).
-   `core_s` = both; `cuts_s` = generate_cuts alone. No page file is written.
+   `core_s` = both (wall clock); `core_cpu_s` = the same in process CPU time (fairer when the
+   machine is loaded); `cuts_s` = generate_cuts alone. No page file is written.
 
 Other modes (to make survey meshes):
   -- --primitive NAME OUT.obj      NAME: monkey, torus, torus_fine, plane_subdiv, cylinder_open,
@@ -87,6 +88,7 @@ def triangulate_twisted(ob):
     me = ob.data
     bm = bmesh.new()
     bm.from_mesh(me)
+    bm.normal_update()
     twisted = [f for f in bm.faces if is_twisted(f)]
     if twisted:
         bmesh.ops.triangulate(bm, faces=twisted)
@@ -131,6 +133,7 @@ def unfold(path):
     for attempt in range(2):
         bpy.ops.object.mode_set(mode='EDIT')
         try:
+            c0 = time.process_time()
             t0 = time.perf_counter()
             unfolder = pm.Unfolder(ob)
             t1 = time.perf_counter()
@@ -141,6 +144,7 @@ def unfold(path):
             mesh.enumerate_islands()
             mesh.save_uv()
             t3 = time.perf_counter()
+            c3 = time.process_time()
         except pm.UnfoldError as error:
             bpy.ops.object.mode_set(mode='OBJECT')
             if attempt == 0 and "zero-" in error.args[0]:
@@ -157,6 +161,7 @@ def unfold(path):
             "init_s": round(t1 - t0, 4),
             "cuts_s": round(t2 - t1, 4),
             "core_s": round(t3 - t0, 4),
+            "core_cpu_s": round(c3 - c0, 4),
         })
         del unfolder
         bpy.ops.object.mode_set(mode='OBJECT')
