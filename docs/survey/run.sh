@@ -21,7 +21,7 @@ for m in "$meshes"/*.obj; do
   t1=$(date +%s.%N)
   bl=$(grep '^RESULT ' "$d/blender.log" | tail -1 | cut -d' ' -f2- || true)
   [ -n "$bl" ] || bl='{"error":"no RESULT line (see blender.log)"}'
-  bl_wall=$(echo "$t1 - $t0" | bc)
+  bl_wall=$(python3 -c "print(round($t1 - $t0, 3))")
   ours=()
   for th in 1 2; do
     t0=$(date +%s.%N)
@@ -33,7 +33,7 @@ for m in "$meshes"/*.obj; do
     set -e
     t1=$(date +%s.%N)
     s=$(cat "$d/ours-t$th.json"); [ -n "$s" ] || s=null
-    ours+=("{\"threads\":$th,\"rc\":$rc,\"wall_s\":$(echo "$t1 - $t0" | bc),\"summary\":$s,\"stderr\":$(python3 -c 'import json,sys; print(json.dumps(open(sys.argv[1]).read()[-400:]))' "$d/ours-t$th.err")}")
+    ours+=("{\"threads\":$th,\"rc\":$rc,\"wall_s\":$(python3 -c "print(round($t1 - $t0, 3))"),\"summary\":$s,\"stderr\":$(python3 -c 'import json,sys; print(json.dumps(open(sys.argv[1]).read()[-400:]))' "$d/ours-t$th.err")}")
   done
   echo "{\"mesh\":\"$stem\",\"path\":\"$m\",\"stats\":$stats,\"blender\":$bl,\"blender_wall_s\":$bl_wall,\"ours\":[${ours[0]},${ours[1]}]}" >> "$out/results.jsonl"
   echo "$stem done" >&2
