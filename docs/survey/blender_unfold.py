@@ -23,9 +23,12 @@ Other modes (to make survey meshes):
   -- --primitive NAME OUT.obj      NAME: monkey, torus, torus_fine, plane_subdiv, cylinder_open,
                                     cone, uvsphere, grid_wave
   -- --decimate RATIO IN.obj OUT.obj   Blender's Decimate modifier (collapse) at RATIO
+Env SURVEY_ISLANDS=FILE.json: also write the islands (per face, its first vertex), for
+compare_components.py.
 """
 import json
 import math
+import os
 import sys
 import time
 
@@ -163,6 +166,12 @@ def unfold(path):
             "core_s": round(t3 - t0, 4),
             "core_cpu_s": round(c3 - c0, 4),
         })
+        dump = os.environ.get("SURVEY_ISLANDS")
+        if dump:
+            # each island as the first vertex of each of its faces (object = world coordinates)
+            with open(dump, "w") as fh:
+                json.dump([[list(face.verts[0].co) for face in island.faces]
+                           for island in mesh.islands], fh)
         del unfolder
         bpy.ops.object.mode_set(mode='OBJECT')
         break

@@ -3,7 +3,8 @@
 
   mesh_stats.py stats MESH.obj          -> one JSON line: faces, triangles, quads, n-gons,
                                            vertices, edges, boundary edges and loops,
-                                           non-manifold edges (3+ faces), components,
+                                           non-manifold edges (3+ faces), inconsistently
+                                           oriented manifold edges, components,
                                            Euler characteristic, genus (closed components)
   mesh_stats.py convert IN.{off,stl,obj} OUT.obj   (positions and faces only; STL vertices
                                            welded when bit-identical)
@@ -95,9 +96,13 @@ def read(path):
 
 def stats(vs, fs):
     edges = defaultdict(int)
+    directed = defaultdict(int)
     for f in fs:
         for a, b in zip(f, f[1:] + f[:1]):
             edges[(min(a, b), max(a, b))] += 1
+            directed[(a, b)] += 1
+    # manifold edges whose two faces run it the same way: the faces disagree on the outside
+    inconsistent = sum(1 for (a, b), c in edges.items() if c == 2 and directed[(a, b)] != 1)
     parent = list(range(len(vs)))
 
     def find(x):
@@ -131,7 +136,8 @@ def stats(vs, fs):
         "faces": len(fs), "tris": sum(1 for f in fs if len(f) == 3),
         "quads": sum(1 for f in fs if len(f) == 4), "ngons": sum(1 for f in fs if len(f) > 4),
         "verts": len(used), "edges": len(edges), "boundary_edges": len(boundary),
-        "boundary_loops": loops, "nonmanifold_edges": nonman, "components": len(comps),
+        "boundary_loops": loops, "nonmanifold_edges": nonman,
+        "inconsistent_edges": inconsistent, "components": len(comps),
         "euler": chi,
     }
     if not boundary and not nonman:
