@@ -157,7 +157,7 @@ def unfold(path):
             break
         sizes = sorted((len(i.faces) for i in mesh.islands), reverse=True)
         result.update({
-            "faces_unfolded": len(ob.data.polygons) if False else len(mesh.data.faces),
+            "faces_unfolded": len(mesh.data.faces),
             "pieces": len(mesh.islands),
             "single_face_pieces": sum(1 for s in sizes if s == 1),
             "largest_piece": sizes[0] if sizes else 0,
