@@ -297,3 +297,89 @@ fn letter_jobs_print_on_letter() {
         &["Folding guide"],
     );
 }
+
+/// The job text of a one-tile kit.
+fn one_tile_job(dir: &Path, body: &str) -> String {
+    let p = dir.join("job.toml");
+    std::fs::write(&p, body).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn the_folding_guide_follows_a_net_split_to_fit_the_sheet() {
+    // A 100 mm cell does not fit US Letter in one piece: the sheets cut it into pieces along
+    // folds, with new seams. The guide must count those pieces, say to join them and list
+    // every seam the sheets number, each once, and the cover count the seams, not the edges.
+    let jobs = tempfile::tempdir().unwrap();
+    let job = one_tile_job(
+        jobs.path(),
+        "[tile]\na = 0.7\nb = 0.4\nsize_mm = 100.0\n[sheets]\nsheet = \"Letter\"\n",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    build(Some(&job), dir.path());
+    let net: serde_json::Value = json(dir.path(), "net.json");
+    let original_seams = net["seams"].as_array().unwrap().len();
+    let summary = json(dir.path(), "summary.json");
+    let notes = summary["sheets"]["notes"].to_string();
+    assert!(notes.contains("split along"), "{notes}");
+    let (_, texts) = read(&std::fs::read(dir.path().join("assembly.pdf")).unwrap());
+    let all = flat(&texts);
+    let pieces: usize = all
+        .split("each tile is ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .expect("a piece count");
+    assert!(pieces > 1, "{all}");
+    let split_seams = pieces - 1;
+    assert!(
+        all.contains(&format!("First join the {pieces} pieces")),
+        "{all}"
+    );
+    // Every seam number, the split seams' too, in the list of lengths exactly once.
+    let lengths = all.split("Seam lengths").nth(1).expect("seam lengths");
+    for n in 1..=original_seams + split_seams {
+        let text = wovenfold::net::match_text(n);
+        let hits = lengths.matches(&format!(" {text}: ")).count();
+        assert_eq!(hits, 1, "seam {text} listed {hits} times: {lengths}");
+    }
+    assert!(
+        all.contains(&format!(
+            "for {} seams in all",
+            2 * (original_seams + split_seams)
+        )),
+        "{all}"
+    );
+}
+
+#[test]
+fn the_folding_guide_gives_whole_seam_lengths_of_a_smoothed_tile() {
+    // A smoothed tile's seams are runs of many cut edges: the guide's length is the run's,
+    // and the cover counts seams (runs), not cut edges.
+    let jobs = tempfile::tempdir().unwrap();
+    let job = one_tile_job(
+        jobs.path(),
+        "[tile]\na = 0.9\nb = 0.6\nsmooth = 3\nsize_mm = 50.0\n",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    build(Some(&job), dir.path());
+    let net = wovenfold::net::Net::from_json(
+        &std::fs::read_to_string(dir.path().join("net.json")).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        net.cuts.len() / 2 > net.seams.len(),
+        "runs of several edges"
+    );
+    let (_, texts) = read(&std::fs::read(dir.path().join("assembly.pdf")).unwrap());
+    let all = flat(&texts);
+    let lengths = all.split("Seam lengths").nth(1).expect("seam lengths");
+    for s in &net.seams {
+        let want = format!(" {}: {:.0} mm", s.text, s.length_mm(&net.cuts));
+        assert!(lengths.contains(&want), "{want:?} not in {lengths}");
+    }
+    assert!(
+        all.contains(&format!("for {} seams in all", 2 * net.seams.len())),
+        "{all}"
+    );
+}

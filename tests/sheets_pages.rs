@@ -221,3 +221,58 @@ fn the_default_kit_is_one_a4_sheet() {
         );
     }
 }
+
+/// The etched texts of the `etch` layer of a laser sheet (edge-match numbers and part labels).
+fn etch_texts(svg: &str) -> Vec<String> {
+    let layer = "inkscape:groupmode=\"layer\"";
+    let Some(start) = svg
+        .find(&format!(" id=\"etch\" {layer}"))
+        .map(|s| s + 10 + layer.len())
+    else {
+        return Vec::new();
+    };
+    // The layer ends where the next layer starts.
+    let end = svg[start..].find(layer).map_or(svg.len(), |e| start + e);
+    svg[start..end]
+        .split("<text ")
+        .skip(1)
+        .filter_map(|t| {
+            let t = &t[t.find('>')? + 1..];
+            Some(t[..t.find('<')?].to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn the_seams_of_a_split_net_are_numbered_on_both_sides() {
+    // A 100 mm cell does not fit US Letter in one piece: the new seams must be etched on
+    // both of their sides like every other seam, or the folder cannot tell which edges meet.
+    let mut req = request(net(100.0), 2, "boxes");
+    req.sheet = "Letter".into();
+    req.pdf = false;
+    let files = make_sheets(&req).expect("sheets");
+    let n = &files.nets[0];
+    assert!(n.pieces.len() > 1, "split into pieces");
+    let max_label = n.cuts.iter().map(|c| c.label).max().unwrap();
+    let numbers: Vec<usize> = n.seams.iter().map(|s| s.number).collect();
+    assert_eq!(
+        numbers,
+        (1..=max_label).collect::<Vec<_>>(),
+        "every label a seam"
+    );
+    for s in &n.seams {
+        for side in &s.sides {
+            assert!(side.iter().all(|&i| n.cuts[i].label == s.number));
+        }
+    }
+    let texts: Vec<String> = files.svgs.iter().flat_map(|s| etch_texts(s)).collect();
+    for s in &n.seams {
+        let count = texts.iter().filter(|t| **t == s.text).count();
+        assert_eq!(
+            count,
+            2 * 2,
+            "seam {} etched {count} times on 2 copies",
+            s.text
+        );
+    }
+}

@@ -194,7 +194,7 @@ pub fn cover(doc: &mut Doc, kit: &Kit, contents: &[(String, usize, usize)]) {
             c.text(DVec2::new(*x, y), SMALL_MM, Anchor::Start, &v);
         }
         y += SMALL_MM * 1.5;
-        seams += t.count * t.net.cuts.iter().filter(|k| k.label > 0).count() / 2;
+        seams += t.count * t.net.seams_or_numbered().len();
     }
     let magnets = match (&kit.magnets, kit.weave) {
         (Some(m), _) => format!(

@@ -126,12 +126,59 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
     s
 }
 
-/// A seam number as printed ("6." and "9." so they cannot be read upside down).
+/// A seam number as printed on the cut sheets ("6.", "9.", "16.", ...: a trailing dot on the
+/// numbers that read as another number upside down, [`crate::net::match_text`]).
 pub fn seam_text(n: usize) -> String {
-    match n {
-        6 | 9 => format!("{n}."),
-        n => n.to_string(),
+    crate::net::match_text(n)
+}
+
+/// A list of seam numbers closing a sentence: one full stop, also after "19.".
+fn list_end(items: &[String]) -> String {
+    let s = items.join(", ");
+    if s.ends_with('.') { s } else { format!("{s}.") }
+}
+
+/// The order to glue the seams of a net in, with each seam's length (mm, the whole run):
+/// first the seams that join its pieces into one (a spanning tree of the pieces, taken from
+/// the highest number down, see below; gluing them while everything is flat is always
+/// possible), then every other seam, each list in number order; the last seam closes the tile.
+pub fn glue_order(net: &Net) -> (Vec<(usize, f64)>, Vec<(usize, f64)>) {
+    let mut group: Vec<usize> = (0..net.pieces.len()).collect();
+    fn root(g: &mut [usize], mut i: usize) -> usize {
+        while g[i] != i {
+            g[i] = g[g[i]];
+            i = g[i];
+        }
+        i
     }
+    let (mut joins, mut rest) = (Vec::new(), Vec::new());
+    let mut seams = net.seams_or_numbered().into_owned();
+    // Highest numbers first: the seams a split for the sheet size cut are numbered after all
+    // of the unfolder's, and gluing them back makes the net the unfolder laid out without
+    // overlaps.
+    seams.sort_by_key(|s| std::cmp::Reverse(s.number));
+    for s in &seams {
+        let entry = (s.number, s.length_mm(&net.cuts));
+        let piece = |side: usize| {
+            s.sides[side]
+                .first()
+                .and_then(|&i| net.cuts.get(i))
+                .map(|c| c.piece)
+                .filter(|&p| p < group.len())
+        };
+        if let (Some(p), Some(q)) = (piece(0), piece(1)) {
+            let (rp, rq) = (root(&mut group, p), root(&mut group, q));
+            if rp != rq {
+                group[rp] = rq;
+                joins.push(entry);
+                continue;
+            }
+        }
+        rest.push(entry);
+    }
+    joins.reverse();
+    rest.reverse();
+    (joins, rest)
 }
 
 /// The folded tile seen from `view` in `rect`, with the numbers of the seams it shows.
@@ -242,13 +289,7 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
     );
     y += 8.0;
     // The fold order.
-    let mut seams: Vec<(usize, f64)> = Vec::new();
-    for cut in &t.net.cuts {
-        if !seams.iter().any(|s| s.0 == cut.label) {
-            seams.push((cut.label, cut.a.distance(cut.b)));
-        }
-    }
-    seams.sort_by_key(|s| s.0);
+    let (joins, seams) = glue_order(t.net);
     let mountains = t
         .net
         .folds
@@ -264,6 +305,7 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
     };
     let last = seams.last().map(|s| s.0).unwrap_or(0);
     let order: Vec<String> = seams.iter().map(|s| seam_text(s.0)).collect();
+    let join_text: Vec<String> = joins.iter().map(|s| seam_text(s.0)).collect();
     let mut steps = vec![
         format!(
             "Cut out the parts labelled {} #1 to #{}{sheets}; each tile is {} piece{}.",
@@ -277,11 +319,23 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
              dash-dot as on the sheets) and {valleys} valley folds (blue, dashed). Fold each one \
              fully, then open it half way."
         ),
-        format!(
-            "Glue the seams in this order: {}. Each tab sits on one side of a seam; put glue on \
-             the tab and press it under the edge that carries the same number, from inside.",
-            order.join(", ")
-        ),
+        if joins.is_empty() {
+            format!(
+                "Glue the seams in this order: {} Each tab sits on one side of a seam; put glue \
+                 on the tab and press it under the edge that carries the same number, from inside.",
+                list_end(&order)
+            )
+        } else {
+            format!(
+                "First join the {pieces} pieces flat, printed side up: glue seam{} {} (tab under \
+                 the edge with the same number, from behind). Then glue the other seams in this \
+                 order: {} Each tab sits on one side of a seam; put glue on the tab and press it \
+                 under the edge that carries the same number, from inside.",
+                if joins.len() == 1 { "" } else { "s" },
+                join_text.join(", "),
+                list_end(&order)
+            )
+        },
         format!(
             "Seam {} closes the tile: glue it last and hold it for a minute from outside.{}",
             seam_text(last),
@@ -310,7 +364,9 @@ pub fn fold_page(doc: &mut Doc, kit: &Kit, t: &KitType) {
         y = c.paragraph(DVec2::new(left + 6.0, y), BODY_MM * 0.9, width - 6.0, s) + 1.0;
     }
     y += 2.0;
-    let lengths: Vec<String> = seams
+    let mut all = [joins, seams].concat();
+    all.sort_by_key(|s| s.0);
+    let lengths: Vec<String> = all
         .iter()
         .map(|(n, l)| format!("{}: {:.0} mm", seam_text(*n), l))
         .collect();

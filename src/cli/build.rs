@@ -119,6 +119,7 @@ pub fn run(c: BuildCmd) -> CliResult {
         files_made.extend(r.files);
     } else if job.net.enabled {
         let mut report = None;
+        let mut drawn = None;
         let mesh = tile.part_mm(Part::Warp).remove(0).1;
         let mut u = unfold::unfold(&mesh, &job.unfold_options()).map_err(|e| in_job(&e))?;
         u.net.name = part_name(Part::Warp, &params);
@@ -165,12 +166,14 @@ pub fn run(c: BuildCmd) -> CliResult {
                 .map_err(|e| in_job(&job_sheets_error(e)))?;
             files_made.extend(super::sheets::add_files(&mut out, &c.out, &files));
             sheets_json = wovenfold::sheets::kit::report_json(&files);
+            drawn = files.nets.first().cloned();
             report = Some(files.report);
         }
-        // The folding guide of the one tile.
+        // The folding guide of the one tile, with the net as drawn on the sheets (split into
+        // pieces where it did not fit).
         let guide = super::assembly::TypeNet {
             label: "tile".into(),
-            net: u.net.clone(),
+            net: drawn.unwrap_or_else(|| u.net.clone()),
             mesh: u.mesh.clone(),
             count: if job.sheets.enabled {
                 job.sheets.copies

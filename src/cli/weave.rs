@@ -410,6 +410,10 @@ pub fn build_job(
                 .map_err(CliError::input)?;
             files.extend(super::sheets::add_files(out, dir, &sf));
             sheets_json = wovenfold::sheets::kit::report_json(&sf);
+            // The folding pages show the nets as drawn (split where they did not fit).
+            for (t, n) in type_nets.iter_mut().zip(&sf.nets) {
+                t.net = n.clone();
+            }
             report = Some(sf.report);
         }
         files.push(super::assembly::add_assembly(

@@ -8,10 +8,10 @@
 //! profiles too, so a laser job and its printed PDF split the same way.
 
 use super::ComposeInput;
-use crate::net::{Net, Piece};
+use crate::net::{Net, Piece, Seam, match_text};
 use crate::sheets::kerf::piece_outline;
 use crate::sheets::nest::{NestOptions, fits_sheet};
-use crate::unfold::split::{SplitReport, split_to_fit};
+use crate::unfold::split::{SplitReport, SplitSeam, split_to_fit};
 
 /// Slack (mm) taken off the usable size in the fit test, for rounding of the compensation.
 const FIT_SLACK_MM: f64 = 0.01;
@@ -63,6 +63,7 @@ pub(super) fn fit_nets(
                 r = split_to_fit(&mut split, &fits_in(h));
                 above = false;
             }
+            register_seams(&mut split, &r.seams);
             notes.push(note(
                 tile,
                 net,
@@ -75,6 +76,37 @@ pub(super) fn fit_nets(
         })
         .collect();
     (nets, notes)
+}
+
+/// Adds the seams cut by a split to `net.seams`, so that the sheets number both of their sides
+/// like every other seam (the labels are drawn from `net.seams`). A new seam is one cut edge:
+/// its two sides are the two cuts of that edge carrying its label. A seam already listed (by
+/// number) is left as it is; a net with no stored numbering is numbered on reading anyway.
+fn register_seams(net: &mut Net, new: &[SplitSeam]) {
+    if net.seams.is_empty() {
+        return;
+    }
+    for s in new {
+        if net.seams.iter().any(|m| m.number == s.label) {
+            continue;
+        }
+        let sides: Vec<usize> = net
+            .cuts
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.edge == s.edge && c.label == s.label)
+            .map(|(i, _)| i)
+            .collect();
+        if let [a, b] = sides[..] {
+            net.seams.push(Seam {
+                number: s.label,
+                text: match_text(s.label),
+                edges: vec![s.edge],
+                sides: [vec![a], vec![b]],
+            });
+        }
+    }
+    net.seams.sort_by_key(|m| m.number);
 }
 
 fn note(tile: &str, net: &Net, r: &SplitReport, sheet: &str, w: f64, h: f64) -> String {
