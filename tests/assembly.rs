@@ -383,3 +383,62 @@ fn the_folding_guide_gives_whole_seam_lengths_of_a_smoothed_tile() {
         "{all}"
     );
 }
+
+#[test]
+fn rejoined_pieces_lie_where_the_unfolder_put_their_faces() {
+    use wovenfold::assembly::fold::rejoin_pieces;
+    use wovenfold::unfold::{UnfoldOptions, split::split_to_fit, unfold};
+    let p = wovenfold::TileParams {
+        size_mm: 100.0,
+        ..wovenfold::TileParams::default()
+    };
+    let tile = wovenfold::Tile::new(&p).unwrap();
+    let net = unfold(&tile.scaled(), &UnfoldOptions::default())
+        .unwrap()
+        .net;
+    let mut split = net.clone();
+    // Fit a 200 x 200 mm box: the ~270 mm wide net must be cut.
+    let fits = |pc: &wovenfold::net::Piece| {
+        let pts: Vec<_> = pc.faces.iter().flat_map(|f| f.polygon.iter()).collect();
+        let span = |k: fn(&glam::DVec2) -> f64| {
+            let v: Vec<f64> = pts.iter().map(|q| k(q)).collect();
+            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+        };
+        span(|q| q.x) < 200.0 && span(|q| q.y) < 200.0
+    };
+    let r = split_to_fit(&mut split, &fits);
+    assert!(!r.seams.is_empty() && split.pieces.len() > 1);
+    let place = |n: &wovenfold::net::Net, face: usize| {
+        n.pieces
+            .iter()
+            .flat_map(|p| p.faces.iter())
+            .find(|f| f.face == face)
+            .unwrap()
+            .polygon
+            .clone()
+    };
+    // Laid out apart, some piece has moved away from its place.
+    let moved = |n: &wovenfold::net::Net| {
+        n.pieces
+            .iter()
+            .flat_map(|p| p.faces.iter())
+            .map(|f| {
+                f.polygon
+                    .iter()
+                    .zip(place(&net, f.face))
+                    .map(|(a, b)| a.distance(b))
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+    };
+    assert!(moved(&split) > 1.0, "the split pieces are laid out apart");
+    let back = rejoin_pieces(&split, &net);
+    assert_eq!(back.pieces.len(), split.pieces.len());
+    assert!(moved(&back) < 1e-6, "rejoined: {}", moved(&back));
+    // Both sides of every split seam meet again, end to end.
+    for s in &r.seams {
+        let sides: Vec<_> = back.cuts.iter().filter(|c| c.edge == s.edge).collect();
+        assert_eq!(sides.len(), 2);
+        assert!(sides[0].a.distance(sides[1].b) < 1e-6 && sides[0].b.distance(sides[1].a) < 1e-6);
+    }
+}

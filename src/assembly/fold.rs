@@ -84,21 +84,21 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
     );
     let map = |p: DVec2| DVec2::new(off.x + (p.x - lo.x) * s, off.y + (hi.y - p.y) * s);
     let thin = Pen::solid([0.0; 3], 0.3);
-    for p in &net.pieces {
-        for t in &p.tabs {
-            c.polygon(
-                t.polygon.iter().map(|&q| map(q)).collect(),
-                Some(TAB_RGB),
-                Some(thin),
-            );
-        }
-        for f in &p.faces {
-            c.polygon(
-                f.polygon.iter().map(|&q| map(q)).collect(),
-                Some(FACE_RGB),
-                None,
-            );
-        }
+    // Faces first, then tabs: on a net whose pieces were rejoined ([`rejoin_pieces`]) the tab
+    // of a split seam lies over the face it is glued under, and shows there.
+    for f in net.pieces.iter().flat_map(|p| &p.faces) {
+        c.polygon(
+            f.polygon.iter().map(|&q| map(q)).collect(),
+            Some(FACE_RGB),
+            None,
+        );
+    }
+    for t in net.pieces.iter().flat_map(|p| &p.tabs) {
+        c.polygon(
+            t.polygon.iter().map(|&q| map(q)).collect(),
+            Some(TAB_RGB),
+            Some(thin),
+        );
     }
     for cut in &net.cuts {
         c.line(vec![map(cut.a), map(cut.b)], thin);
@@ -130,6 +130,80 @@ pub fn draw_net(c: &mut Canvas, net: &Net, rect: [f64; 4]) -> f64 {
 /// numbers that read as another number upside down, [`crate::net::match_text`]).
 pub fn seam_text(n: usize) -> String {
     crate::net::match_text(n)
+}
+
+/// The pieces of `drawn` (a net split to fit the sheet, its pieces laid out apart) moved back
+/// to where their faces lie in `unfolded` (the same net before the split), so the folding
+/// page shows the net as one whole with the split seams as cuts between its pieces. Each
+/// piece moves rigidly (a rotation and a translation fitted to the first two corners of its
+/// first face); a piece whose faces do not all land on their places within 1e-6 mm, or any
+/// face missing from `unfolded`, leaves `drawn` as it is.
+pub fn rejoin_pieces(drawn: &Net, unfolded: &Net) -> Net {
+    /// How far a moved corner may land from its place (mm): far below any drawn detail.
+    const REJOIN_TOL_MM: f64 = 1e-6;
+    let place = |face: usize| {
+        unfolded
+            .pieces
+            .iter()
+            .flat_map(|p| p.faces.iter())
+            .find(|f| f.face == face)
+            .map(|f| f.polygon.clone())
+    };
+    let mut out = drawn.clone();
+    let mut moves = Vec::new();
+    for p in &drawn.pieces {
+        let Some(f) = p.faces.first() else {
+            moves.push(None);
+            continue;
+        };
+        let Some(q) = place(f.face) else {
+            return drawn.clone();
+        };
+        if f.polygon.len() < 2 || q.len() != f.polygon.len() {
+            return drawn.clone();
+        }
+        let (a, b) = (f.polygon[1] - f.polygon[0], q[1] - q[0]);
+        if a.length() < 1e-9 || b.length() < 1e-9 {
+            return drawn.clone();
+        }
+        let rot = b.normalize().rotate(DVec2::new(a.x, -a.y).normalize());
+        let (p0, q0) = (f.polygon[0], q[0]);
+        let m = move |v: DVec2| q0 + rot.rotate(v - p0);
+        for g in &p.faces {
+            let Some(target) = place(g.face) else {
+                return drawn.clone();
+            };
+            let ok = target.len() == g.polygon.len()
+                && g.polygon
+                    .iter()
+                    .zip(&target)
+                    .all(|(&v, &w)| m(v).distance(w) <= REJOIN_TOL_MM);
+            if !ok {
+                return drawn.clone();
+            }
+        }
+        moves.push(Some(m));
+    }
+    for (p, m) in out.pieces.iter_mut().zip(&moves) {
+        let Some(m) = m else { continue };
+        for f in &mut p.faces {
+            f.polygon.iter_mut().for_each(|v| *v = m(*v));
+        }
+        for t in &mut p.tabs {
+            t.polygon.iter_mut().for_each(|v| *v = m(*v));
+        }
+    }
+    for c in &mut out.cuts {
+        if let Some(Some(m)) = moves.get(c.piece) {
+            (c.a, c.b) = (m(c.a), m(c.b));
+        }
+    }
+    for f in &mut out.folds {
+        if let Some(Some(m)) = moves.get(f.piece) {
+            (f.a, f.b) = (m(f.a), m(f.b));
+        }
+    }
+    out
 }
 
 /// A list of seam numbers closing a sentence: one full stop, also after "19.".

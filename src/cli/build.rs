@@ -173,7 +173,10 @@ pub fn run(c: BuildCmd) -> CliResult {
         // pieces where it did not fit).
         let guide = super::assembly::TypeNet {
             label: "tile".into(),
-            net: drawn.unwrap_or_else(|| u.net.clone()),
+            net: drawn.map_or_else(
+                || u.net.clone(),
+                |d| wovenfold::assembly::fold::rejoin_pieces(&d, &u.net),
+            ),
             mesh: u.mesh.clone(),
             count: if job.sheets.enabled {
                 job.sheets.copies

@@ -410,9 +410,10 @@ pub fn build_job(
                 .map_err(CliError::input)?;
             files.extend(super::sheets::add_files(out, dir, &sf));
             sheets_json = wovenfold::sheets::kit::report_json(&sf);
-            // The folding pages show the nets as drawn (split where they did not fit).
+            // The folding pages show the nets as drawn (split where they did not fit), their
+            // pieces in their places in the unfolded net.
             for (t, n) in type_nets.iter_mut().zip(&sf.nets) {
-                t.net = n.clone();
+                t.net = wovenfold::assembly::fold::rejoin_pieces(n, &t.net);
             }
             report = Some(sf.report);
         }
