@@ -251,6 +251,14 @@ fn cylinder_instructions() {
         &dir.path().join("a"),
         "push each tile straight in towards the axis",
     );
+    // The default radius (square cells: 40 / (2 tan(pi / 8)) = 48.28 mm) to 0.01 mm, as a
+    // builder measures it.
+    let r = 40.0 / (2.0 * (std::f64::consts::PI / 8.0).tan());
+    assert!(
+        flat(&texts).contains(&format!("radius {r:.2} mm (axis to cell centres)")),
+        "{}",
+        flat(&texts)
+    );
 }
 
 #[test]

@@ -104,9 +104,15 @@ pub fn add_assembly(
             None => format!("{params}; no magnets"),
         };
         if let Some(r) = w.radius_mm {
+            // To 0.01 mm: a builder measures with a ruler, not to 15 digits.
+            let mm = |v: f64| {
+                let t = format!("{v:.2}");
+                t.trim_end_matches('0').trim_end_matches('.').to_string()
+            };
             lines.push(format!(
-                "radius {r} mm (axis to cell centres), radial depth {} mm",
-                w.thickness_mm
+                "radius {} mm (axis to cell centres), radial depth {} mm",
+                mm(r),
+                mm(w.thickness_mm)
             ));
         }
     }
