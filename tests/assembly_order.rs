@@ -131,3 +131,34 @@ fn sweep_catches_over_tiles_placed_first() {
         );
     }
 }
+
+#[test]
+fn cylinder_step_pictures_look_across_the_axis_at_the_newest_ring() {
+    // The step pictures of a cylinder show the ring as a band from the side (not end-on,
+    // where a ring is a jumble of interface fans), from the side the rings are added on, so
+    // the new ring stands in front of the ones already built.
+    for name in ["cylinder-plain.toml", "cylinder-twill.toml"] {
+        let w = sample(name);
+        let v = wovenfold::assembly::steps::step_view(&w).towards_viewer;
+        let from_axis = v.x.abs().acos().to_degrees();
+        assert!(
+            from_axis >= 75.0,
+            "{name}: {from_axis:.1} deg from the axis"
+        );
+        let o = order(&w);
+        let mean_x = |s: &wovenfold::assembly::order::Step| {
+            let pts: Vec<f64> = s
+                .moves
+                .iter()
+                .flat_map(|m| w.tiles[m.tile].mesh.positions.iter().map(|p| p.x))
+                .collect();
+            pts.iter().sum::<f64>() / pts.len() as f64
+        };
+        for pair in o.steps.windows(2) {
+            if pair[1].group > pair[0].group {
+                let dx = mean_x(&pair[1]) - mean_x(&pair[0]);
+                assert!(dx * v.x > 0.0, "{name}: ring {} behind", pair[1].group);
+            }
+        }
+    }
+}

@@ -30,7 +30,7 @@ const ARROW_RGB: [f64; 3] = [0.05, 0.05, 0.05];
 /// The view of the step pictures.
 pub fn step_view(w: &Weave) -> View {
     match w.spec.layout {
-        LayoutKind::Cylinder => View::new(DVec3::new(0.55, -1.0, 0.75)).expect("valid"),
+        LayoutKind::Cylinder => View::new(DVec3::new(0.2, -1.0, 0.5)).expect("valid"),
         _ => View::new(DVec3::new(0.8, -1.0, 1.1)).expect("valid"),
     }
 }
