@@ -279,6 +279,9 @@ fn kits_without_magnets_say_so() {
     assert!(all.contains("No magnets: this kit was made without magnets"));
     assert!(!all.contains("Glue the magnets into their pockets"));
     assert!(all.contains("no magnets"), "the footer says so");
+    // The steps say what a tile meets, not "its magnets".
+    assert!(!all.contains("its magnets meet"), "{all}");
+    assert!(all.contains("it meets the"), "{all}");
 }
 
 #[test]

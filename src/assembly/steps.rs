@@ -117,8 +117,9 @@ pub struct PartLine {
     pub text: String,
 }
 
-/// What a step adds, grouped per (type, thread, turn): count, turn, cells, attachments.
-pub fn part_lines(w: &Weave, s: &Step) -> Vec<PartLine> {
+/// What a step adds, grouped per (type, thread, turn): count, turn, cells, attachments
+/// (`magnets`: whether the kit has magnets, which then are what meets).
+pub fn part_lines(w: &Weave, s: &Step, magnets: bool) -> Vec<PartLine> {
     let cyl = w.spec.layout == LayoutKind::Cylinder;
     let mut groups: BTreeMap<(String, &str, String), Vec<usize>> = BTreeMap::new();
     for m in &s.moves {
@@ -150,16 +151,21 @@ pub fn part_lines(w: &Weave, s: &Step) -> Vec<PartLine> {
         // The thread runs across the groups (a warp across rows, a weft across rings) or
         // along the group; its tile meets the tiles of its thread on both sides.
         let across = if cyl { !warp } else { warp };
+        let meets = if magnets {
+            "its magnets meet"
+        } else {
+            "it meets"
+        };
         let attach = match (across, g) {
             (true, 0) => "it starts its thread: nothing to attach to yet".to_string(),
             (true, _) => format!(
-                "its magnets meet the {thread} tile of {} {} in the same {}",
+                "{meets} the {thread} tile of {} {} in the same {}",
                 if cyl { "ring" } else { "row" },
                 g - 1,
                 if cyl { "row" } else { "column" }
             ),
             (false, _) => format!(
-                "its magnets meet the {thread} tiles beside it in this {}",
+                "{meets} the {thread} tiles beside it in this {}",
                 if cyl { "ring" } else { "row" }
             ),
         };
@@ -194,7 +200,7 @@ pub fn parts_count(w: &Weave, s: &Step) -> String {
 }
 
 /// Adds the step pages (two steps per page).
-pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
+pub fn step_pages(doc: &mut Doc, kit: &Kit, w: &Weave) {
     let scene = weave_scene(w);
     let render = Render::new(&scene, step_view(w));
     let o: Order = order(w);
@@ -217,8 +223,8 @@ pub fn step_pages(doc: &mut Doc, _kit: &Kit, w: &Weave) {
                 s,
                 &placed,
                 [left, y, width, block],
-                number,
-                n,
+                (number, n),
+                kit.magnets.is_some(),
             );
             for m in &s.moves {
                 placed[m.tile] = true;
@@ -236,8 +242,8 @@ fn step_block(
     s: &Step,
     placed: &[bool],
     r: [f64; 4],
-    number: usize,
-    n: usize,
+    (number, n): (usize, usize),
+    magnets: bool,
 ) {
     let [left, y, width, block] = r;
     let cyl = w.spec.layout == LayoutKind::Cylinder;
@@ -307,7 +313,7 @@ fn step_block(
             s.moves.len()
         ),
     ) + 1.0;
-    let lines = part_lines(w, s);
+    let lines = part_lines(w, s, magnets);
     let limit = y + block - 4.0 * SMALL_MM;
     let glyph_mm = 4.0;
     for (k, line) in lines.iter().enumerate() {
