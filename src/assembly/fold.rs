@@ -212,11 +212,14 @@ fn list_end(items: &[String]) -> String {
     if s.ends_with('.') { s } else { format!("{s}.") }
 }
 
+/// A seam's number and its length (mm).
+pub type SeamLength = (usize, f64);
+
 /// The order to glue the seams of a net in, with each seam's length (mm, the whole run):
 /// first the seams that join its pieces into one (a spanning tree of the pieces, taken from
 /// the highest number down, see below; gluing them while everything is flat is always
 /// possible), then every other seam, each list in number order; the last seam closes the tile.
-pub fn glue_order(net: &Net) -> (Vec<(usize, f64)>, Vec<(usize, f64)>) {
+pub fn glue_order(net: &Net) -> (Vec<SeamLength>, Vec<SeamLength>) {
     let mut group: Vec<usize> = (0..net.pieces.len()).collect();
     fn root(g: &mut [usize], mut i: usize) -> usize {
         while g[i] != i {
