@@ -251,6 +251,14 @@ fn cylinder_instructions() {
         &dir.path().join("a"),
         "push each tile straight in towards the axis",
     );
+    // The default radius (square cells: 40 / (2 tan(pi / 8)) = 48.28 mm) to 0.01 mm, as a
+    // builder measures it.
+    let r = 40.0 / (2.0 * (std::f64::consts::PI / 8.0).tan());
+    assert!(
+        flat(&texts).contains(&format!("radius {r:.2} mm (axis to cell centres)")),
+        "{}",
+        flat(&texts)
+    );
 }
 
 #[test]
@@ -271,6 +279,9 @@ fn kits_without_magnets_say_so() {
     assert!(all.contains("No magnets: this kit was made without magnets"));
     assert!(!all.contains("Glue the magnets into their pockets"));
     assert!(all.contains("no magnets"), "the footer says so");
+    // The steps say what a tile meets, not "its magnets".
+    assert!(!all.contains("its magnets meet"), "{all}");
+    assert!(all.contains("it meets the"), "{all}");
 }
 
 #[test]
@@ -296,4 +307,149 @@ fn letter_jobs_print_on_letter() {
         LETTER,
         &["Folding guide"],
     );
+}
+
+/// The job text of a one-tile kit.
+fn one_tile_job(dir: &Path, body: &str) -> String {
+    let p = dir.join("job.toml");
+    std::fs::write(&p, body).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn the_folding_guide_follows_a_net_split_to_fit_the_sheet() {
+    // A 100 mm cell does not fit US Letter in one piece: the sheets cut it into pieces along
+    // folds, with new seams. The guide must count those pieces, say to join them and list
+    // every seam the sheets number, each once, and the cover count the seams, not the edges.
+    let jobs = tempfile::tempdir().unwrap();
+    let job = one_tile_job(
+        jobs.path(),
+        "[tile]\na = 0.7\nb = 0.4\nsize_mm = 100.0\n[sheets]\nsheet = \"Letter\"\n",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    build(Some(&job), dir.path());
+    let net: serde_json::Value = json(dir.path(), "net.json");
+    let original_seams = net["seams"].as_array().unwrap().len();
+    let summary = json(dir.path(), "summary.json");
+    let notes = summary["sheets"]["notes"].to_string();
+    assert!(notes.contains("split along"), "{notes}");
+    let (_, texts) = read(&std::fs::read(dir.path().join("assembly.pdf")).unwrap());
+    let all = flat(&texts);
+    let pieces: usize = all
+        .split("each tile is ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .expect("a piece count");
+    assert!(pieces > 1, "{all}");
+    let split_seams = pieces - 1;
+    assert!(
+        all.contains(&format!("First join the {pieces} pieces")),
+        "{all}"
+    );
+    // Every seam number, the split seams' too, in the list of lengths exactly once.
+    let lengths = all.split("Seam lengths").nth(1).expect("seam lengths");
+    for n in 1..=original_seams + split_seams {
+        let text = wovenfold::net::match_text(n);
+        let hits = lengths.matches(&format!(" {text}: ")).count();
+        assert_eq!(hits, 1, "seam {text} listed {hits} times: {lengths}");
+    }
+    assert!(
+        all.contains(&format!(
+            "for {} seams in all",
+            2 * (original_seams + split_seams)
+        )),
+        "{all}"
+    );
+}
+
+#[test]
+fn the_folding_guide_gives_whole_seam_lengths_of_a_smoothed_tile() {
+    // A smoothed tile's seams are runs of many cut edges: the guide's length is the run's,
+    // and the cover counts seams (runs), not cut edges.
+    let jobs = tempfile::tempdir().unwrap();
+    let job = one_tile_job(
+        jobs.path(),
+        "[tile]\na = 0.9\nb = 0.6\nsmooth = 3\nsize_mm = 50.0\n",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    build(Some(&job), dir.path());
+    let net = wovenfold::net::Net::from_json(
+        &std::fs::read_to_string(dir.path().join("net.json")).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        net.cuts.len() / 2 > net.seams.len(),
+        "runs of several edges"
+    );
+    let (_, texts) = read(&std::fs::read(dir.path().join("assembly.pdf")).unwrap());
+    let all = flat(&texts);
+    let lengths = all.split("Seam lengths").nth(1).expect("seam lengths");
+    for s in &net.seams {
+        let want = format!(" {}: {:.0} mm", s.text, s.length_mm(&net.cuts));
+        assert!(lengths.contains(&want), "{want:?} not in {lengths}");
+    }
+    assert!(
+        all.contains(&format!("for {} seams in all", 2 * net.seams.len())),
+        "{all}"
+    );
+}
+
+#[test]
+fn rejoined_pieces_lie_where_the_unfolder_put_their_faces() {
+    use wovenfold::assembly::fold::rejoin_pieces;
+    use wovenfold::unfold::{UnfoldOptions, split::split_to_fit, unfold};
+    let p = wovenfold::TileParams {
+        size_mm: 100.0,
+        ..wovenfold::TileParams::default()
+    };
+    let tile = wovenfold::Tile::new(&p).unwrap();
+    let net = unfold(&tile.scaled(), &UnfoldOptions::default())
+        .unwrap()
+        .net;
+    let mut split = net.clone();
+    // Fit a 200 x 200 mm box: the ~270 mm wide net must be cut.
+    let fits = |pc: &wovenfold::net::Piece| {
+        let pts: Vec<_> = pc.faces.iter().flat_map(|f| f.polygon.iter()).collect();
+        let span = |k: fn(&glam::DVec2) -> f64| {
+            let v: Vec<f64> = pts.iter().map(|q| k(q)).collect();
+            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+        };
+        span(|q| q.x) < 200.0 && span(|q| q.y) < 200.0
+    };
+    let r = split_to_fit(&mut split, &fits);
+    assert!(!r.seams.is_empty() && split.pieces.len() > 1);
+    let place = |n: &wovenfold::net::Net, face: usize| {
+        n.pieces
+            .iter()
+            .flat_map(|p| p.faces.iter())
+            .find(|f| f.face == face)
+            .unwrap()
+            .polygon
+            .clone()
+    };
+    // Laid out apart, some piece has moved away from its place.
+    let moved = |n: &wovenfold::net::Net| {
+        n.pieces
+            .iter()
+            .flat_map(|p| p.faces.iter())
+            .map(|f| {
+                f.polygon
+                    .iter()
+                    .zip(place(&net, f.face))
+                    .map(|(a, b)| a.distance(b))
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+    };
+    assert!(moved(&split) > 1.0, "the split pieces are laid out apart");
+    let back = rejoin_pieces(&split, &net);
+    assert_eq!(back.pieces.len(), split.pieces.len());
+    assert!(moved(&back) < 1e-6, "rejoined: {}", moved(&back));
+    // Both sides of every split seam meet again, end to end.
+    for s in &r.seams {
+        let sides: Vec<_> = back.cuts.iter().filter(|c| c.edge == s.edge).collect();
+        assert_eq!(sides.len(), 2);
+        assert!(sides[0].a.distance(sides[1].b) < 1e-6 && sides[0].b.distance(sides[1].a) < 1e-6);
+    }
 }
