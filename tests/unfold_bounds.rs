@@ -293,3 +293,17 @@ fn a_non_manifold_fin_unfolds_with_tabs_and_no_tab_on_the_fin_edge() {
     }
     assert_eq!(u.tabs.missing, 0, "{:?}", u.tabs);
 }
+
+/// A mesh whose face kinds do not match its faces (built by hand, a face pushed without its
+/// kind) is refused with an error, not a panic.
+#[test]
+fn a_mesh_with_missing_face_kinds_is_refused() {
+    let mut m = Mesh::cube(10.0);
+    m.faces.push(vec![0, 1, 2]);
+    let (u, _) = timed(&m, &UnfoldOptions::default());
+    let e = u.expect_err("refused");
+    assert!(
+        matches!(e, UnfoldError::Kinds { faces: 7, kinds: 6 }),
+        "{e}"
+    );
+}

@@ -95,6 +95,9 @@ pub enum UnfoldError {
          with --size)"
     )]
     Extent { extent: f64 },
+    /// The face kinds do not match the faces (a mesh built by hand without [`Mesh::new`]).
+    #[error("the mesh has {faces} faces but {kinds} face kinds: one kind per face")]
+    Kinds { faces: usize, kinds: usize },
     /// A face index is out of range.
     #[error("face {face} refers to vertex {index}, but the mesh has {vertices} vertices")]
     BadIndex {
@@ -175,6 +178,12 @@ impl<'m> Prepared<'m> {
     pub fn new(mesh: &'m Mesh) -> Result<Self, UnfoldError> {
         if mesh.faces.is_empty() {
             return Err(UnfoldError::Empty);
+        }
+        if mesh.kinds.len() != mesh.faces.len() {
+            return Err(UnfoldError::Kinds {
+                faces: mesh.faces.len(),
+                kinds: mesh.kinds.len(),
+            });
         }
         if let Some(v) = mesh.positions.iter().position(|p| !p.is_finite()) {
             return Err(UnfoldError::NonFinite { vertex: v });
@@ -619,11 +628,18 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
 /// is derived from can overflow.
 pub const MAX_EXTENT_MM: f64 = 1.0e5;
 
-/// Refuses meshes the unfolder cannot size anything from: no faces, non-finite or bad vertex
-/// references, or an extent that is zero or beyond [`MAX_EXTENT_MM`].
+/// Refuses meshes the unfolder cannot size anything from: no faces, face kinds that do not
+/// match the faces, non-finite or bad vertex references, or an extent that is zero or beyond
+/// [`MAX_EXTENT_MM`].
 fn check_input(mesh: &Mesh) -> Result<(), UnfoldError> {
     if mesh.faces.is_empty() {
         return Err(UnfoldError::Empty);
+    }
+    if mesh.kinds.len() != mesh.faces.len() {
+        return Err(UnfoldError::Kinds {
+            faces: mesh.faces.len(),
+            kinds: mesh.kinds.len(),
+        });
     }
     if let Some(v) = mesh.positions.iter().position(|p| !p.is_finite()) {
         return Err(UnfoldError::NonFinite { vertex: v });
