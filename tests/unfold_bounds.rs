@@ -307,3 +307,24 @@ fn a_mesh_with_missing_face_kinds_is_refused() {
         "{e}"
     );
 }
+
+/// Faces wound against their neighbours (common in meshes from the wild: the survey's truck
+/// has 64 such edges) are turned first, so their edges can fold: a cube with two reversed
+/// faces unfolds into one piece, as the consistent cube does, and the note says so.
+#[test]
+fn faces_wound_the_wrong_way_are_turned_and_fold() {
+    let mut m = Mesh::cube(40.0);
+    m.faces[1].reverse();
+    m.faces[4].reverse();
+    let (u, _) = timed(&m, &UnfoldOptions::default());
+    let u = u.expect("unfolds");
+    check(&u, "cube with two reversed faces");
+    assert_eq!(u.net.pieces.len(), 1);
+    assert!(
+        u.notes.iter().any(|n| n.starts_with("2 faces were wound")),
+        "{:?}",
+        u.notes
+    );
+    let topo = wovenfold::mesh::Topology::new(&u.mesh);
+    assert!(topo.edges.iter().all(|e| e.is_manifold_consistent()));
+}

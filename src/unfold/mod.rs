@@ -5,6 +5,7 @@
 //! - [`overlap`]: the overlap test and its broad phase.
 //! - [`greedy`]: the general search for any mesh (island merging in weighted order, restarts).
 //! - [`local`]: the local search over cut sets that follows it (peeling the smallest pieces).
+//! - [`orient`]: faces wound against their neighbours are turned before anything else.
 //! - [`tile_net`]: the constructive strategy for congruent woven tiles.
 //! - [`tabs`]: glue tabs on cut edges.
 //! - [`Prepared`]: per-face data every strategy shares; [`Prepared::net`] turns a fold set into
@@ -16,6 +17,7 @@ pub mod dual;
 pub mod geom2;
 pub mod greedy;
 pub mod local;
+pub mod orient;
 pub mod overlap;
 pub mod split;
 pub mod tabs;
@@ -514,6 +516,8 @@ pub const PIECE_GAP_MM: f64 = 5.0;
 pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldError> {
     let start = std::time::Instant::now();
     check_input(mesh)?;
+    let (oriented, turned) = orient::orient(mesh);
+    let mesh = &oriented;
     let (planar, split_faces) = planarize(mesh, crate::tolerance::PLANARITY_REL);
     // Input face of every planarised face (a split face gives n - 2 triangles).
     let mut split_iter = split_faces.iter().peekable();
@@ -552,6 +556,12 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
     let (planar, dissolved) = dissolve_collinear(&planar);
     let prep = Prepared::new(&planar)?;
     let mut notes = Vec::new();
+    if turned > 0 {
+        notes.push(format!(
+            "{turned} faces were wound against their neighbours and were turned (the net and \
+             the written mesh use the turned faces)"
+        ));
+    }
     let mut timed_out = false;
     let layouts = tile_net::unfold_tile(&prep);
     let (mut net, tabs, strategy) = if layouts.is_empty() {
