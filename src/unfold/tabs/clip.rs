@@ -8,6 +8,7 @@
 //! i_overlay's (offset, union, intersection, difference; non-zero fill).
 
 use super::super::geom2::{Rigid, signed_area2};
+use crate::mesh::planar::is_convex;
 use glam::DVec2;
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -138,7 +139,7 @@ impl GlueRegion {
     pub fn clip_convex(&self, tab: &[DVec2]) -> Option<Vec<DVec2>> {
         let g = &self.face;
         let n = g.len();
-        if n < 3 || !convex(g) || !convex(tab) {
+        if n < 3 || !is_convex(g) || !is_convex(tab) {
             return None;
         }
         let (a, b) = (self.a, self.b);
@@ -171,7 +172,7 @@ impl GlueRegion {
         if !self
             .under
             .iter()
-            .all(|t| convex(t) && [&low, &high].iter().all(|p| !part(p) || separated(p, t)))
+            .all(|t| is_convex(t) && [&low, &high].iter().all(|p| !part(p) || separated(p, t)))
         {
             return None;
         }
@@ -310,16 +311,6 @@ fn keep(poly: &[DVec2], f: impl Fn(DVec2) -> f64) -> Vec<DVec2> {
         }
     }
     out
-}
-
-/// True when the polygon (counter-clockwise) turns left or runs straight at every corner.
-fn convex(p: &[DVec2]) -> bool {
-    let n = p.len();
-    n >= 3
-        && (0..n).all(|i| {
-            let (u, v, w) = (p[i], p[(i + 1) % n], p[(i + 2) % n]);
-            robust::orient2d(pt(u), pt(v), pt(w)) >= 0.0
-        })
 }
 
 /// True when two convex polygons (counter-clockwise) share no interior: some edge line of
@@ -482,7 +473,7 @@ mod tests {
                 let out = DVec2::new(-(apex - pa).y, (apex - pa).x).normalize() * -0.2;
                 let q = m + out * (apex - pa).length();
                 let cand = vec![pa, pb, apex, q];
-                if convex(&cand) {
+                if is_convex(&cand) {
                     partner = cand;
                 }
             }
