@@ -517,7 +517,7 @@ pub fn unfold(mesh: &Mesh, opts: &UnfoldOptions) -> Result<Unfolding, UnfoldErro
     let start = std::time::Instant::now();
     check_input(mesh)?;
     let (oriented, turned) = orient::orient(mesh);
-    let mesh = &oriented;
+    let mesh: &Mesh = &oriented;
     let (planar, split_faces) = planarize(mesh, crate::tolerance::PLANARITY_REL);
     // Input face of every planarised face (a split face gives n - 2 triangles).
     let mut split_iter = split_faces.iter().peekable();

@@ -9,18 +9,19 @@
 //! Edges that still disagree (a non-orientable surface such as a Moebius strip) stay cut-only.
 
 use crate::mesh::{Mesh, Topology};
+use std::borrow::Cow;
 use std::collections::VecDeque;
 
 /// The mesh with faces turned to agree with their neighbours, and how many were turned.
 /// A turned face keeps its first corner and reverses the rest of its loop. Consistent meshes
-/// come back unchanged (and 0).
-pub fn orient(mesh: &Mesh) -> (Mesh, usize) {
+/// come back borrowed, not copied (and 0).
+pub fn orient(mesh: &Mesh) -> (Cow<'_, Mesh>, usize) {
     let topo = Topology::new(mesh);
     let nf = mesh.faces.len();
     let mut flip = vec![false; nf];
     let mut seen = vec![false; nf];
     let mut turned = 0;
-    let mut out = mesh.clone();
+    let mut out = Cow::Borrowed(mesh);
     for seed in 0..nf {
         if seen[seed] {
             continue;
@@ -60,8 +61,7 @@ pub fn orient(mesh: &Mesh) -> (Mesh, usize) {
         let invert = area(true) > area(false);
         for &f in &region {
             if flip[f] != invert {
-                let l = &mut out.faces[f];
-                l[1..].reverse();
+                out.to_mut().faces[f][1..].reverse();
                 turned += 1;
             }
         }
@@ -90,6 +90,7 @@ mod tests {
             let rot: Vec<usize> = (0..b.len()).map(|i| b[(k + i) % b.len()]).collect();
             assert_eq!(*a, rot, "face {f}");
         }
-        assert_eq!(orient(&c), (c.clone(), 0));
+        let (same, none) = orient(&c);
+        assert!(matches!(same, Cow::Borrowed(_)) && none == 0);
     }
 }
