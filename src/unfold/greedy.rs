@@ -279,12 +279,6 @@ pub fn run(prep: &Prepared, order: &[usize], restart: usize, limits: &Limits) ->
     }
     let mut folds_at = vec![0usize; mesh.positions.len()];
     let g = &prep.dual.graph;
-    // Every island's version (bumped when it grows) and, per dual edge, the versions of its
-    // two islands when a merge across it last failed: a pair that has not changed since fails
-    // again (same faces, same places, and the saddle rule only gets stricter), so later passes
-    // skip it without testing.
-    let mut version = vec![0u32; nf];
-    let mut failed: Vec<Option<(u32, u32)>> = vec![None; g.edge_count()];
 
     'passes: for _pass in 0..4 {
         let mut progress = false;
@@ -306,11 +300,6 @@ pub fn run(prep: &Prepared, order: &[usize], restart: usize, limits: &Limits) ->
             if ia == ib {
                 continue;
             }
-            let pair = (version[ia], version[ib]);
-            if failed[di] == Some(pair) {
-                continue;
-            }
-            failed[di] = Some(pair);
             let [u, v] = prep.topo.edges[e].v;
             let ok_rule = |x: usize| degree[x] - folds_at[x] > prep.required_cuts[x];
             if !(ok_rule(u) && ok_rule(v)) {
@@ -375,8 +364,6 @@ pub fn run(prep: &Prepared, order: &[usize], restart: usize, limits: &Limits) ->
                 island_of[h] = big;
             }
             islands[big].faces.extend(small_island.faces);
-            version[big] += 1;
-            failed[di] = None;
             fold[e] = true;
             folds_at[u] += 1;
             folds_at[v] += 1;
